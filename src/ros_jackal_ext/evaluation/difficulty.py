@@ -94,10 +94,12 @@ def plot_difficulty(rows: Sequence[WorldDifficulty], success: Mapping[str, float
     for ax, x, label in panels:
         ax.scatter(x, y, color="tab:blue")
         for r, xi, yi in zip(shown, x, y, strict=True):
-            ax.annotate(r.world, (xi, yi), textcoords="offset points", xytext=(4, 3), fontsize=8)
+            ax.annotate(r.world.removeprefix("world_"), (xi, yi), textcoords="offset points",
+                        xytext=(4, 3), fontsize=8)  # world_3 -> "3": the cluster stays legible
         ax.set_xlabel(label)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("training success (last logs of each world)")
+    fig.suptitle("Per-world success against task difficulty (dots: world number)")
     axes[0].set_ylim(-0.02, 1.05)
     image = io.BytesIO()
     fig.savefig(image, format="png", dpi=120)
