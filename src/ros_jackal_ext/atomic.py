@@ -4,6 +4,9 @@ The data goes to a temporary name in the same directory, is fsynced, then rename
 (POSIX rename is atomic), and the directory is fsynced so the rename survives a crash. A reader
 therefore sees either the old file, the complete new one, or nothing; a writer killed with
 ``kill -9`` leaves at most a ``.tmp-*`` file, which readers ignore by name.
+
+The file gets the mode ``open()`` would give it (0666 less the umask), not mkstemp's private
+0600: actors, learner and TensorBoard may run as different users of one shared buffer directory.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from pathlib import Path
 from typing import BinaryIO
 
 __all__ = [
+    "FILE_MODE",
     "TMP_PREFIX",
     "atomic_write",
     "atomic_write_bytes",
@@ -25,6 +29,11 @@ __all__ = [
 ]
 
 TMP_PREFIX = ".tmp-"
+
+_UMASK = os.umask(0o022)
+os.umask(_UMASK)  # read once at import: os.umask can only be read by setting it
+FILE_MODE = 0o666 & ~_UMASK
+"""Mode of every written file: what a plain ``open(path, "w")`` would create."""
 
 
 def is_temporary(path: str | Path) -> bool:
@@ -51,6 +60,7 @@ def atomic_write(path: str | Path, *, overwrite: bool = True) -> Iterator[Binary
     fd, tmp_name = tempfile.mkstemp(prefix=f"{TMP_PREFIX}{target.name}.", dir=target.parent)
     tmp = Path(tmp_name)
     try:
+        os.fchmod(fd, FILE_MODE)
         with os.fdopen(fd, "wb") as handle:
             yield handle
             handle.flush()

@@ -62,3 +62,17 @@ def test_reader_only_ever_loads_complete_files(tmp_path: Path) -> None:
     assert len(loaded) >= 5
     assert sorted(loaded) == list(range(len(loaded)))  # restarts continued the numbering
     assert leftovers >= 1, "no kill landed mid-write; the test proved nothing"
+
+
+def test_written_files_get_the_umask_mode_not_mkstemps_0600(tmp_path: Path) -> None:
+    """Actors, learner and TensorBoard may be different users of one shared buffer directory."""
+    script = (
+        "import os, sys; os.umask(int(sys.argv[2], 8))\n"
+        "from ros_jackal_ext.atomic import atomic_write_bytes\n"
+        "atomic_write_bytes(sys.argv[1], b'weights')\n"
+    )
+    for umask, expected in (("022", 0o644), ("027", 0o640), ("077", 0o600)):
+        target = tmp_path / f"policy_{umask}.safetensors"
+        subprocess.run([sys.executable, "-c", script, str(target), umask], check=True)
+        assert target.stat().st_mode & 0o777 == expected, umask
+        assert target.read_bytes() == b"weights"
