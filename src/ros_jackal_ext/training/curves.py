@@ -85,7 +85,7 @@ def plot_curves(logdirs: Sequence[str | Path], output: str | Path,
         ax.grid(alpha=0.3)
     axes[0].axhline(threshold, color="grey", linestyle="--", linewidth=1,
                     label=f"{threshold:.0%} success")
-    axes[0].legend(loc="upper left")  # success rises: the top left stays empty
+    axes[0].legend(loc="lower right")  # success rises: the bottom right stays empty
     axes[1].legend(loc="upper right")
     out = Path(output)
     image = io.BytesIO()
