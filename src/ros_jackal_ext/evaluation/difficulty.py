@@ -11,7 +11,6 @@ too. Reading per-world training success against both explains which worlds hold 
 
 from __future__ import annotations
 
-import io
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import shapely
 
-from ros_jackal_ext.atomic import atomic_write_bytes
+from ros_jackal_ext.atomic import atomic_write
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.tasks import RandomTask
 from ros_jackal_ext.evaluation.optimal import VisibilityGraph, grown_obstacles
@@ -48,7 +47,7 @@ class WorldDifficulty:
     blocked: float
     """Fraction of tasks whose shortest path is DETOUR_THRESHOLD times the straight line or more."""
     clutter: float
-    """Mean share of the BAND-wide band around the shortest path covered by obstacles."""
+    """Mean share of the band (BAND either side) around the shortest path covered by obstacles."""
 
 
 def world_difficulty(world: World, config: EnvConfig, tasks: int, seed: int) -> WorldDifficulty:
@@ -101,9 +100,8 @@ def plot_difficulty(rows: Sequence[WorldDifficulty], success: Mapping[str, float
     axes[0].set_ylabel("training success (last logs of each world)")
     fig.suptitle("Per-world success against task difficulty (dots: world number)")
     axes[0].set_ylim(-0.02, 1.05)
-    image = io.BytesIO()
-    fig.savefig(image, format="png", dpi=120)
-    plt.close(fig)
     out = Path(output)
-    atomic_write_bytes(out, image.getvalue())
+    with atomic_write(out) as handle:
+        fig.savefig(handle, format="png", dpi=120)
+    plt.close(fig)
     return out

@@ -6,13 +6,12 @@ window against training steps), with one line per run so several runs share one 
 
 from __future__ import annotations
 
-import io
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
-from ros_jackal_ext.atomic import atomic_write_bytes
+from ros_jackal_ext.atomic import atomic_write
 from ros_jackal_ext.errors import ConfigError
 
 __all__ = ["load_scalar", "plot_curves", "steps_to_reach"]
@@ -88,8 +87,7 @@ def plot_curves(logdirs: Sequence[str | Path], output: str | Path,
     axes[0].legend(loc="lower right")  # success rises: the bottom right stays empty
     axes[1].legend(loc="upper right")
     out = Path(output)
-    image = io.BytesIO()
-    fig.savefig(image, format="png", dpi=120)
+    with atomic_write(out) as handle:
+        fig.savefig(handle, format="png", dpi=120)
     plt.close(fig)
-    atomic_write_bytes(out, image.getvalue())
     return out
