@@ -137,7 +137,7 @@ def _difficulty(args: argparse.Namespace) -> int:
     from ros_jackal_ext.paths import resolve_world
     from ros_jackal_ext.sim.sdf import load_world
     from ros_jackal_ext.training.config import load_run_config
-    from ros_jackal_ext.training.curves import load_scalar
+    from ros_jackal_ext.training.curves import load_scalars
     from ros_jackal_ext.training.tensorboard import world_tag
 
     if args.tasks < 1:
@@ -153,6 +153,8 @@ def _difficulty(args: argparse.Namespace) -> int:
         raise ConfigError(msg, where="difficulty", field="worlds")
     kwargs = {k: v for k, v in (run.env.kwargs if run else {}).items() if k.startswith("task_")}
     config = env_config(kwargs, where=str(args.config or "difficulty"))
+    tags = {name: f"{world_tag(name)}/Success" for name in worlds}
+    logged = load_scalars(args.logdir, list(tags.values())) if args.logdir else {}
     rows, success = [], {}
     print(f"{'world':<16}{'detour mean':>12}{'detour p90':>12}{'blocked':>9}{'clutter':>9}"
           + (f"{'success':>9}" if args.logdir else ""))
@@ -163,8 +165,7 @@ def _difficulty(args: argparse.Namespace) -> int:
         line = (f"{row.world:<16}{row.detour_mean:>12.3f}{row.detour_p90:>12.3f}"
                 f"{row.blocked:>9.2f}{row.clutter:>9.3f}")
         if args.logdir:
-            _, values = load_scalar(args.logdir, f"{world_tag(name)}/Success")
-            success[row.world] = float(values[-5:].mean())
+            success[row.world] = float(logged[tags[name]][1][-5:].mean())
             line += f"{success[row.world]:>9.2f}"
         print(line)
     if args.output is not None:

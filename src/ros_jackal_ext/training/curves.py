@@ -14,16 +14,19 @@ import numpy as np
 from ros_jackal_ext.atomic import atomic_write
 from ros_jackal_ext.errors import ConfigError
 
-__all__ = ["load_scalar", "plot_curves", "steps_to_reach"]
+__all__ = ["load_scalar", "load_scalars", "plot_curves", "steps_to_reach"]
 
 PANELS = (("train/Success", "success rate"), ("train/Collision", "collision rate"))
 
 
-def load_scalar(logdir: str | Path, tag: str) -> tuple[np.ndarray, np.ndarray]:
-    """(steps, values) of one scalar tag in a run's event files, sorted by step.
+def load_scalars(logdir: str | Path,
+                 tags: Sequence[str]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """(steps, values) of each scalar tag in a run's event files, sorted by step.
+
+    The event files are read once for all tags: a long run's log takes seconds to parse.
 
     Raises:
-        ConfigError: no event files under ``logdir``, or none of them holds ``tag``.
+        ConfigError: no event files under ``logdir``, or none of them holds one of ``tags``.
     """
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
@@ -33,13 +36,20 @@ def load_scalar(logdir: str | Path, tag: str) -> tuple[np.ndarray, np.ndarray]:
         raise ConfigError(msg, where=folder)
     accumulator = EventAccumulator(str(folder), size_guidance={"scalars": 0})
     accumulator.Reload()
-    if tag not in accumulator.Tags().get("scalars", []):
-        msg = f"expected scalar tag {tag!r}, got {accumulator.Tags()['scalars']}"
-        raise ConfigError(msg, where=folder, field="tags")
-    events = sorted((e.step, e.value) for e in accumulator.Scalars(tag))
-    steps = np.array([s for s, _ in events], dtype=np.int64)
-    values = np.array([v for _, v in events], dtype=np.float64)
-    return steps, values
+    out: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    for tag in tags:
+        if tag not in accumulator.Tags().get("scalars", []):
+            msg = f"expected scalar tag {tag!r}, got {accumulator.Tags()['scalars']}"
+            raise ConfigError(msg, where=folder, field="tags")
+        events = sorted((e.step, e.value) for e in accumulator.Scalars(tag))
+        out[tag] = (np.array([s for s, _ in events], dtype=np.int64),
+                    np.array([v for _, v in events], dtype=np.float64))
+    return out
+
+
+def load_scalar(logdir: str | Path, tag: str) -> tuple[np.ndarray, np.ndarray]:
+    """(steps, values) of one scalar tag (see load_scalars)."""
+    return load_scalars(logdir, [tag])[tag]
 
 
 def steps_to_reach(logdir: str | Path, threshold: float, tag: str = "train/Success") -> int | None:
@@ -73,8 +83,9 @@ def plot_curves(logdirs: Sequence[str | Path], output: str | Path,
         raise ConfigError(msg, where="plot-curves", field="--labels")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
     for logdir, name in zip(logdirs, names, strict=True):
+        curves = load_scalars(logdir, [tag for tag, _ in PANELS])
         for ax, (tag, _) in zip(axes, PANELS, strict=True):
-            steps, values = load_scalar(logdir, tag)
+            steps, values = curves[tag]
             ax.plot(steps / 1e6, values, label=name, linewidth=1.4)
     for ax, (_, title) in zip(axes, PANELS, strict=True):
         ax.set_xlabel("environment steps (millions)")
