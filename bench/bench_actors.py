@@ -10,7 +10,10 @@ temporary directory and samples the learner's progress.json. Reports
 Usage::
 
     .venv/bin/python bench/bench_actors.py [--config configs/td3_extended.yaml] [--actors 6]
-                                           [--max-steps 20480]
+                                           [--max-steps 20480] [--modes async lockstep]
+
+Both collection modes (``actors.lockstep`` false and true) run one after the other by default,
+and the last line is their ratio.
 """
 
 from __future__ import annotations
@@ -24,19 +27,43 @@ import tempfile
 import time
 from pathlib import Path
 
+import yaml
+
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--config", type=Path, default=Path("configs/td3_extended.yaml"))
     parser.add_argument("--actors", type=int, default=6)
     parser.add_argument("--max-steps", type=int, default=20480)
+    parser.add_argument("--modes", nargs="+", choices=("async", "lockstep"),
+                        default=["async", "lockstep"],
+                        help="collection modes to run one after the other (actors.lockstep)")
     args = parser.parse_args()
+    print(f"config {args.config}, {args.actors} actors, {os.cpu_count()} CPUs")
+    rates = {}
+    for mode in args.modes:
+        print(f"## {mode}")
+        rate = _bench(args.config, args.actors, args.max_steps, lockstep=mode == "lockstep")
+        if rate is None:
+            return 1
+        rates[mode] = rate
+    if len(rates) == 2:
+        print(f"lockstep / async env steps/s over the whole run: "
+              f"{rates['lockstep'] / rates['async']:.2f}")
+    return 0
 
+
+def _bench(config: Path, actors: int, max_steps: int, *, lockstep: bool) -> float | None:
+    """Run ``train`` once; print its phases; return whole-run env steps/s (None: it failed)."""
     with tempfile.TemporaryDirectory(prefix="bench_actors_") as tmp:
+        data = yaml.safe_load(config.read_text())
+        data.setdefault("actors", {})["lockstep"] = lockstep
+        run_config = Path(tmp) / config.name
+        run_config.write_text(yaml.safe_dump(data))
         logdir, buffer = Path(tmp) / "logs", Path(tmp) / "buffer"
-        cmd = [sys.executable, "-m", "ros_jackal_ext.cli", "train", "--config", str(args.config),
-               "--actors", str(args.actors), "--buffer", str(buffer), "--logdir", str(logdir),
-               "--max-steps", str(args.max_steps)]
+        cmd = [sys.executable, "-m", "ros_jackal_ext.cli", "train", "--config", str(run_config),
+               "--actors", str(actors), "--buffer", str(buffer), "--logdir", str(logdir),
+               "--max-steps", str(max_steps)]
         start = time.monotonic()
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 env={**os.environ, "PYTHONUNBUFFERED": "1"})
@@ -54,12 +81,11 @@ def main() -> int:
         samples.append((total_s, progress))
     if proc.returncode != 0:
         print(f"train exited with {proc.returncode}", file=sys.stderr)
-        return 1
+        return None
     first = next(t for t, p in samples if p["env_steps"] > 0)
     pre = [(t, p) for t, p in samples if p["updates"] == 0 and p["env_steps"] > 0]
     trained = [(t, p) for t, p in samples if p["updates"] > 0]
-    print(f"config {args.config}, {args.actors} actors, {os.cpu_count()} CPUs, "
-          f"{progress['env_steps']} env steps, {progress['updates']} updates, "
+    print(f"{progress['env_steps']} env steps, {progress['updates']} updates, "
           f"{progress['episodes']} episodes")
     print(f"startup until the first episode arrived: {first:.1f} s")
     if len(pre) >= 2:
@@ -71,9 +97,9 @@ def main() -> int:
         steps_s = (p1["env_steps"] - p0["env_steps"]) / (t1 - t0)
         updates_s = (p1["updates"] - p0["updates"]) / (t1 - t0)
         print(f"while training: {steps_s:.0f} env steps/s and {updates_s:.1f} updates/s")
-    print(f"whole run: {progress['env_steps'] / (total_s - first):.0f} env steps/s "
-          f"(after startup), wall {total_s:.1f} s")
-    return 0
+    rate = progress["env_steps"] / (total_s - first)
+    print(f"whole run: {rate:.0f} env steps/s (after startup), wall {total_s:.1f} s")
+    return rate
 
 
 if __name__ == "__main__":

@@ -77,22 +77,26 @@ def test_back_pressure_waits_instead_of_dropping(tmp_path: Path, arena_world: Pa
 
 def test_actor_waits_for_the_learner_then_survives_kill_9(tmp_path: Path,
                                                           arena_world: Path) -> None:
-    config = make_config(arena_world)
+    # A full folder (max_pending) stops the first actor at a known episode count however fast
+    # it runs; the test then plays the learner and reads them, so the restart has room to write.
+    config = make_config(arena_world, actors={"max_pending": 5})
     buffer = BufferDir(tmp_path)
     first = cli("actor", "--buffer", str(tmp_path), "--id", "1")  # before any config exists
     try:
         wait_for(lambda: first.poll() is None, 1, "the actor to be running")
         _publish(buffer, config)
-        wait_for(lambda: len(buffer.pending(1)) >= 3, 120, "3 episodes")
+        wait_for(lambda: len(buffer.pending(1)) == 5, 120, "a full folder of 5 episodes")
     finally:
         first.send_signal(signal.SIGKILL)
         first.wait()
-    written = len(buffer.pending(1))
+    ingestor = Ingestor(buffer, EpisodeSpec(RUN, 1, 724))
+    seqs = [e.seq for e in ingestor.poll()]
+    assert seqs == list(range(5))
     second = cli("actor", "--buffer", str(tmp_path), "--id", "1", "--max-episodes", "2")
     out, _ = second.communicate(timeout=120)
     assert second.returncode == 0, out.decode()
-    episodes = Ingestor(buffer, EpisodeSpec(RUN, 1, 724)).poll()
-    assert [e.seq for e in episodes] == list(range(written + 2))  # no gap, no reuse
+    seqs += [e.seq for e in ingestor.poll()]
+    assert seqs == list(range(7))  # the restart carries on at 5: no gap, no reuse
     assert all(p.name == "state.json" or p.is_dir() for p in buffer.actor_dir(1).iterdir())
 
 

@@ -5,6 +5,8 @@ mostly reads its clip range and the task is steering to the goal. The random bas
 measured here, in the same env with the same episode seeds as the actors' first episodes.
 Upstream's thesis settings (gamma 0.99, lr 1e-5, 512-wide networks) need millions of steps; the
 test uses small networks, gamma 0.9 and larger learning rates to learn in a few minutes.
+Collection is lockstep (actors.lockstep), so the run is the same on every try: a flaky pass
+or fail from process timing is impossible, and a change in the result means a change in code.
 """
 
 from __future__ import annotations
@@ -56,7 +58,8 @@ def test_training_beats_a_random_policy(tmp_path: Path) -> None:
                                        "actor_lr": 3e-5, "critic_lr": 1e-4},
                            training={"max_steps": STEPS, "pre_collect": 1000,
                                      "collect_per_step": 500, "update_per_step": 500,
-                                     "checkpoint_interval": 1000, "stats_window": 100})
+                                     "checkpoint_interval": 1000, "stats_window": 100},
+                           actors={"lockstep": True})
     config_path = tmp_path / "learn.yaml"
     config_path.write_text(yaml.safe_dump(data))
     random_rate = _random_success(data, 200)

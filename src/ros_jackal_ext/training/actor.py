@@ -100,6 +100,8 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
     buffer.clean_temporaries(actor_id)
     seq = first_seq = buffer.next_seq(actor_id)
     version, noise, episodes, steps = -1, 0.0, 0, 0
+    share: int | None = None  # lockstep: steps to collect with this version (None: no limit)
+    round_version, round_steps = buffer.actor_round(actor_id)  # a restart resumes its share
     log.info("actor %d: run %s, starting at episode %d", actor_id, run_id, seq)
     try:
         while (max_episodes is None or episodes < max_episodes) and not buffer.stop_requested():
@@ -109,14 +111,17 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
                 msg = f"expected run {run_id}, got {buffer.run_id()}"
                 raise BufferError(msg, where=buffer.run_path, field="run_id")
             latest = buffer.latest_policy_version()
-            if latest is None:
-                time.sleep(config.actors.poll_interval_s)
-                continue
-            if latest != version:  # reload at episode start only: one policy per episode
+            if latest is not None and latest != version:  # reload at episode start only
                 shipped = buffer.load_policy()
                 if shipped is not None:
                     serialize.load_module(actor, shipped.tensors, where="policy")
                     version, noise = shipped.version, float(shipped.meta["exploration_noise"])
+                    share = shipped.meta.get("round_steps")
+                    if version != round_version:
+                        round_version, round_steps = version, 0
+            if version < 0 or (share is not None and round_steps >= share):
+                time.sleep(config.actors.poll_interval_s)  # no weights yet, or share delivered
+                continue
             world = world_for_episode(worlds, config.env.seed, actor_id, seq)
             episode = _rollout(env, policy, world, noise, actor_id, seq, run_id, version,
                                episode_seed(config.env.seed, actor_id, seq), should_stop)
@@ -124,7 +129,8 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
                 break
             write_episode(buffer.episode_path(actor_id, seq), episode)
             seq += 1
-            buffer.save_actor_state(actor_id, seq)
+            round_steps += episode.length
+            buffer.save_actor_state(actor_id, seq, round_version, round_steps)
             episodes += 1
             steps += episode.length
     finally:

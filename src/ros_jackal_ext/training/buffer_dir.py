@@ -247,9 +247,24 @@ class BufferDir:
                     candidates.append(int(match.group(1)) + 1)
         return max(candidates)
 
-    def save_actor_state(self, actor_id: int, next_seq: int) -> None:
-        """Record the actor's next sequence number (written after each episode)."""
-        _write_json(self.actor_dir(actor_id) / "state.json", {"next_seq": next_seq})
+    def save_actor_state(self, actor_id: int, next_seq: int, policy_version: int = -1,
+                         round_steps: int = 0) -> None:
+        """Record the actor's next episode number and its lockstep share so far.
+
+        Written after each episode; ``round_steps`` counts the env steps collected with weights
+        ``policy_version``.
+        """
+        _write_json(self.actor_dir(actor_id) / "state.json",
+                    {"next_seq": next_seq, "policy_version": policy_version,
+                     "round_steps": round_steps})
+
+    def actor_round(self, actor_id: int) -> tuple[int, int]:
+        """(policy_version, round_steps) from the actor's state file; (-1, 0) without one."""
+        state = self.actor_dir(actor_id) / "state.json"
+        if not state.is_file():
+            return -1, 0
+        data = _read_json(state)
+        return int(data.get("policy_version", -1)), int(data.get("round_steps", 0))
 
     def clean_temporaries(self, actor_id: int) -> None:
         """Remove the ``.tmp-*`` leftovers of a killed previous incarnation of this actor."""

@@ -18,8 +18,6 @@ def add_parser(subparsers: Any) -> None:
         "train", help="train TD3 with a local learner and N actor processes",
         description="Start the learner and N actors on this machine and supervise them.")
     train.add_argument("--config", required=True, type=Path, help="run config YAML")
-    train.add_argument("--actors", type=int, default=None,
-                       help="actor processes (default: the config's actors.num_actors)")
     train.add_argument("--buffer", type=Path, default=None,
                        help="buffer directory (default runs/<config name>/buffer)")
     _add_learner_options(train)
@@ -51,6 +49,9 @@ def add_parser(subparsers: Any) -> None:
 
 
 def _add_learner_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--actors", type=int, default=None,
+                        help="actors: the processes train starts, and the ones a lockstep "
+                             "learner waits for (default: the config's actors.num_actors)")
     parser.add_argument("--logdir", type=Path, default=None,
                         help="TensorBoard + checkpoint directory (default runs/<config name>/logs)")
     parser.add_argument("--max-steps", type=int, default=None,
@@ -91,7 +92,8 @@ def _learner(args: argparse.Namespace) -> int:
     from ros_jackal_ext.training.learner import Learner
 
     _setup_logging()
-    config = load_run_config(args.config).with_max_steps(args.max_steps)
+    config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
+                                                         num_actors=args.actors)
     logdir = _default_dir(args.config, args.logdir, "logs")
     flag = _StopFlag()
     learner = Learner(config, args.buffer, logdir, resume=args.resume, init_from=args.init_from,
@@ -125,7 +127,8 @@ def _train(args: argparse.Namespace) -> int:
     from ros_jackal_ext.training.config import load_run_config
     from ros_jackal_ext.training.supervisor import Supervisor
 
-    config = load_run_config(args.config).with_max_steps(args.max_steps)
+    config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
+                                                         num_actors=args.actors)
     buffer = _default_dir(args.config, args.buffer, "buffer")
     logdir = _default_dir(args.config, args.logdir, "logs")
     existing = BufferDir(buffer).run_id()
@@ -136,11 +139,13 @@ def _train(args: argparse.Namespace) -> int:
     learner_args = ["--config", str(args.config), "--buffer", str(buffer), "--logdir", str(logdir)]
     if args.max_steps is not None:
         learner_args += ["--max-steps", str(args.max_steps)]
+    if args.actors is not None:
+        learner_args += ["--actors", str(args.actors)]
     if args.resume:
         learner_args.append("--resume")
     if args.init_from is not None:
         learner_args += ["--init-from", str(args.init_from)]
-    num_actors = args.actors if args.actors is not None else config.actors.num_actors
+    num_actors = config.actors.num_actors
     total = config.training.max_steps
     print(f"train: {num_actors} actors, buffer {buffer}, logdir {logdir} "
           f"(tensorboard --logdir {logdir})", file=sys.stderr)

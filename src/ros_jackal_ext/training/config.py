@@ -79,6 +79,12 @@ class ActorsSection:
     """Intra-op threads of each actor's policy forward pass."""
     poll_interval_s: float = spec(0.1, low=0.0)
     """Seconds between checks while waiting for the config or for free pending slots."""
+    lockstep: bool = spec(False)
+    """Collect in rounds: each policy version tells every actor how many steps to collect with
+    it (the round's steps / num_actors), and the learner waits for all num_actors actors and
+    adds their episodes in (actor, seq) order. The same config then gives the same run, weights
+    and curves, whatever the process timing, at the cost of actors idling while the learner
+    updates. False: actors never wait for a version (upstream's asynchronous collection)."""
 
 
 @dataclass(frozen=True)
@@ -95,13 +101,15 @@ class RunConfig:
         data: dict[str, Any] = to_dict(self)
         return data
 
-    def with_max_steps(self, max_steps: int | None) -> RunConfig:
-        """A copy with training.max_steps overridden (the CLI's --max-steps)."""
-        if max_steps is None:
-            return self
+    def with_overrides(self, *, max_steps: int | None = None,
+                       num_actors: int | None = None) -> RunConfig:
+        """A copy with the CLI's --max-steps and --actors applied (None: keep the config's)."""
         data = self.to_dict()
-        data["training"]["max_steps"] = max_steps
-        return run_config_from_dict(data, where="--max-steps")
+        if max_steps is not None:
+            data["training"]["max_steps"] = max_steps
+        if num_actors is not None:
+            data["actors"]["num_actors"] = num_actors
+        return run_config_from_dict(data, where="--max-steps/--actors")
 
 
 def run_config_from_dict(data: dict[str, Any], *, where: str | Path) -> RunConfig:

@@ -1,14 +1,18 @@
 """The learner: ingests the actors' episodes, runs TD3 updates, ships weights, logs, checkpoints.
 
 Schedule (upstream train.py, thesis values in configs/td3_extended.yaml): publish the config and
-weights version 0; wait for ``pre_collect`` env steps; then repeat
+weights version 1; then repeat
 
-1. ingest until ``collect_per_step`` new env steps have arrived,
+1. ingest until ``collect_per_step`` new env steps have arrived (``pre_collect`` more in the
+   first round, which upstream collects before its first update),
 2. run ``update_per_step`` TD3 updates (update-to-data 1024 / 4096 = 0.25),
 3. publish the new weights (actors pick them up at their next episode start),
 4. every ``log_interval`` iterations write TensorBoard, every ``checkpoint_interval`` checkpoint,
 
-until ``max_steps`` env steps, then checkpoint and write stop.json. SIGINT/SIGTERM end the run
+until ``max_steps`` env steps, then checkpoint and write stop.json. With ``actors.lockstep`` a
+round is exact: each weights file carries ``round_steps``, every actor's share of the round, and
+step 1 waits for all ``num_actors`` shares and adds them in (actor, seq) order, so the run no
+longer depends on process timing. SIGINT/SIGTERM end the run
 early with a checkpoint, so ``--resume`` loses nothing. ``LOGDIR/progress.json`` holds the
 counters for the ``train`` supervisor's progress bar.
 """
@@ -17,6 +21,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import time
 import uuid
 from collections.abc import Callable
@@ -40,6 +45,8 @@ __all__ = ["Learner", "progress_path"]
 log = logging.getLogger(__name__)
 LOSS_EVERY = 32
 """Compute the logged losses on every 32nd update only (grad norms and .item() cost time)."""
+WAITING_LOG_S = 30.0
+"""Seconds between the lockstep learner's "waiting for actors" log lines."""
 
 
 def policy_path(logdir: str | Path) -> Path:
@@ -138,11 +145,10 @@ class Learner:
         started = time.monotonic() - self.wall_s
         finished = False
         try:
-            if self.iteration == 0 and not self._collect(cfg.pre_collect):
-                return False
             while self.env_steps < cfg.max_steps:
                 window_start, window_steps = time.monotonic(), self.env_steps
-                if not self._collect(cfg.collect_per_step):
+                collect = self._collect_round if self.config.actors.lockstep else self._collect
+                if not collect(self._round_steps()):
                     return False
                 losses = self._update(cfg.update_per_step)
                 self.iteration += 1
@@ -167,9 +173,18 @@ class Learner:
             self._write_progress(force=True, phase="finished" if finished else "stopped")
             self.logger.close()
 
+    def _round_steps(self) -> int:
+        """Env steps the coming round ingests (never past max_steps)."""
+        cfg = self.config.training
+        target = cfg.collect_per_step + (cfg.pre_collect if self.iteration == 0 else 0)
+        return max(0, min(target, cfg.max_steps - self.env_steps))
+
+    def _share(self, target: int) -> int:
+        """Lockstep: each actor's env steps of a round of ``target`` steps."""
+        return math.ceil(target / self.config.actors.num_actors)
+
     def _collect(self, target: int) -> bool:
-        """Ingest ``target`` new env steps (never past max_steps); False if told to stop first."""
-        target = min(target, self.config.training.max_steps - self.env_steps)
+        """Ingest ``target`` new env steps; False if told to stop first."""
         collected = 0
         while collected < target:
             if self.should_stop():
@@ -182,6 +197,39 @@ class Learner:
             if not episodes:
                 time.sleep(self.config.training.poll_interval_s)
         return True
+
+    def _collect_round(self, target: int) -> bool:
+        """Lockstep: ingest every actor's share of the round, then add it in (actor, seq) order.
+
+        A share counts only episodes made with the current weights, by actors 0 .. num_actors-1;
+        episodes of older weights (written before a --resume) are added but not counted.
+        Returns False if told to stop first.
+        """
+        share = self._share(target)
+        delivered = dict.fromkeys(range(self.config.actors.num_actors), 0)
+        held: list[Episode] = []
+        last_log = time.monotonic()
+        try:
+            while missing := [a for a, steps in delivered.items() if steps < share]:
+                if self.should_stop():
+                    return False
+                episodes = self.ingestor.poll()
+                for episode in episodes:
+                    held.append(episode)
+                    if episode.policy_version == self.policy_version and \
+                            episode.actor_id in delivered:
+                        delivered[episode.actor_id] += episode.length
+                self._write_progress(phase="collecting")
+                if not episodes:
+                    if time.monotonic() - last_log > WAITING_LOG_S:
+                        log.info("lockstep: waiting for actors %s (%d steps each with weights "
+                                 "version %d)", missing, share, self.policy_version)
+                        last_log = time.monotonic()
+                    time.sleep(self.config.training.poll_interval_s)
+            return True
+        finally:  # consumed episodes always reach the replay buffer (the ledger counts them)
+            for episode in sorted(held, key=lambda e: (e.actor_id, e.seq)):
+                self._add(episode)
 
     def _add(self, episode: Episode) -> None:
         self.replay.add_episode(episode.observations, episode.actions, episode.rewards,
@@ -207,8 +255,10 @@ class Learner:
 
     def _publish(self) -> None:
         self.policy_version += 1
+        lockstep = self.config.actors.lockstep
         meta = {"exploration_noise": self._exploration_noise(), "env_steps": self.env_steps,
-                "sizes": to_dict(self.config.td3.sizes), "run_id": self.run_id}
+                "sizes": to_dict(self.config.td3.sizes), "run_id": self.run_id,
+                "round_steps": self._share(self._round_steps()) if lockstep else None}
         self.buffer.publish_policy(Policy(self.policy_version, self.td3.actor_tensors(), meta),
                                    keep=self.config.training.keep_policies)
 
