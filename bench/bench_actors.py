@@ -87,7 +87,7 @@ def _bench(config: Path, actors: int, max_steps: int, *, lockstep: bool) -> floa
     trained = [(t, p) for t, p in samples if p["updates"] > 0]
     print(f"{progress['env_steps']} env steps, {progress['updates']} updates, "
           f"{progress['episodes']} episodes")
-    print(f"startup until the first episode arrived: {first:.1f} s")
+    print(f"until the learner first added episodes: {first:.1f} s (lockstep: a whole round)")
     if len(pre) >= 2:
         (t0, p0), (t1, p1) = pre[0], pre[-1]
         print(f"pre-collect (actors only): {(p1['env_steps'] - p0['env_steps']) / (t1 - t0):.0f}"
@@ -97,8 +97,9 @@ def _bench(config: Path, actors: int, max_steps: int, *, lockstep: bool) -> floa
         steps_s = (p1["env_steps"] - p0["env_steps"]) / (t1 - t0)
         updates_s = (p1["updates"] - p0["updates"]) / (t1 - t0)
         print(f"while training: {steps_s:.0f} env steps/s and {updates_s:.1f} updates/s")
-    rate = progress["env_steps"] / (total_s - first)
-    print(f"whole run: {rate:.0f} env steps/s (after startup), wall {total_s:.1f} s")
+    rate = progress["env_steps"] / total_s
+    print(f"whole run: {rate:.0f} env steps/s over the wall time {total_s:.1f} s "
+          "(start-up included)")
     return rate
 
 

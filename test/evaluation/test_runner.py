@@ -6,6 +6,7 @@ from ros_jackal_ext.evaluation.compare import compare
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
 from ros_jackal_ext.evaluation.outputs import read_results
 from ros_jackal_ext.evaluation.paths import load_paths
+from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.report import COLUMNS
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import ScoreConfig
@@ -64,7 +65,7 @@ def test_runs_continue_after_collisions_until_a_stop_rule(tiny_policy):
     # a tight time limit: the run ends at 6 s unless another rule ends it first
     score = ScoreConfig(reference_time_s=3.0, max_time_s=6.0)
     path = load_paths("race").paths[3]
-    env, tap = make_eval_env(SimBackend(), score, planner=True, stack_frame=1)
+    env, tap = make_eval_env(SimBackend(), score, PlannerConfig(), stack_frame=1)
     record = run_path(env, tap, load_policy(tiny_policy), path, 0, score, seed=0,
                       success_radius=0.5)
     m = record.metrics
@@ -73,3 +74,35 @@ def test_runs_continue_after_collisions_until_a_stop_rule(tiny_policy):
     assert record.plan.shape[1] == 2
     assert len(record.plan) > 2  # the planner was used
     np.testing.assert_allclose(record.episode.poses[0], path.start)
+
+
+@pytest.mark.parametrize("lookahead", [1.0, 3.0])
+def test_the_local_goal_sits_lookahead_metres_along_the_plan(lookahead):
+    from ros_jackal_ext.envs.motion_control import GOAL_SCALE, NUM_BEAMS
+
+    path = load_paths("race").paths[0]
+    env, _ = make_eval_env(SimBackend(), ScoreConfig(), PlannerConfig(lookahead=lookahead),
+                           stack_frame=1)
+    try:
+        obs, _ = env.reset(seed=0, options={"world": path.world, "start": path.start,
+                                            "goal": (*path.goal, 0.0)})
+    finally:
+        env.close()
+    final = float(np.hypot(path.goal[0] - path.start[0], path.goal[1] - path.start[1]))
+    local = float(np.hypot(*(obs[NUM_BEAMS:NUM_BEAMS + 2] + 1.0) * GOAL_SCALE))
+    assert final > lookahead + 1.0  # so the local goal is not simply the final goal
+    assert lookahead <= local < lookahead + 0.15  # the first plan point past the lookahead
+
+
+def test_lookahead_needs_the_planner_and_a_valid_distance(tiny_policy, tmp_path):
+    from ros_jackal_ext.errors import ConfigError
+
+    paths = tmp_path / "paths.yaml"
+    paths.write_text(PATHS)
+    with pytest.raises(ConfigError, match="--lookahead: expected --planner global"):
+        evaluate(EvalSettings(tiny_policy, paths, tmp_path / "a", lookahead=2.0))
+    with pytest.raises(ConfigError, match="lookahead"):
+        evaluate(EvalSettings(tiny_policy, paths, tmp_path / "b", planner="global",
+                              lookahead=-1.0))
+    assert not (tmp_path / "a").exists()
+    assert not (tmp_path / "b").exists()

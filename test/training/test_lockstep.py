@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import select
 import signal
@@ -20,13 +21,13 @@ from ros_jackal_ext.training.buffer_dir import BufferDir, Policy
 from ros_jackal_ext.training.curves import load_scalars
 from ros_jackal_ext.training.episode_file import EpisodeSpec
 from ros_jackal_ext.training.ingest import Ingestor
-from ros_jackal_ext.training.learner import policy_path
+from ros_jackal_ext.training.learner import policy_path, progress_path
 
 RUN = "run_lockstep"
 CURVES = ("train/Success", "train/Episode_return", "train/Critic_loss")
 
 
-def _train(tmp_path: Path, name: str, world: Path, seed: int) -> tuple[dict, dict]:
+def _train(tmp_path: Path, name: str, world: Path, seed: int) -> tuple[dict, dict, dict]:
     data = run_config_dict(world, td3={"hidden": 32, "seed": seed},
                            training={"max_steps": 1500, "pre_collect": 200,
                                      "collect_per_step": 300, "update_per_step": 30},
@@ -38,13 +39,21 @@ def _train(tmp_path: Path, name: str, world: Path, seed: int) -> tuple[dict, dic
                 "--buffer", str(tmp_path / name / "buffer"), "--logdir", str(logdir))
     out, _ = train.communicate(timeout=300)
     assert train.returncode == 0, out.decode()[-3000:]
-    return safetensors.numpy.load_file(policy_path(logdir)), load_scalars(logdir, CURVES)
+    progress = json.loads(progress_path(logdir).read_text())
+    return (safetensors.numpy.load_file(policy_path(logdir)), load_scalars(logdir, CURVES),
+            progress)
 
 
 def test_lockstep_runs_with_one_seed_are_identical(tmp_path: Path, arena_world: Path) -> None:
-    weights, curves = _train(tmp_path, "first", arena_world, seed=3)
-    again_weights, again_curves = _train(tmp_path, "again", arena_world, seed=3)
-    other_weights, _ = _train(tmp_path, "other", arena_world, seed=4)
+    weights, curves, progress = _train(tmp_path, "first", arena_world, seed=3)
+    again_weights, again_curves, again_progress = _train(tmp_path, "again", arena_world, seed=3)
+    other_weights, _, _ = _train(tmp_path, "other", arena_world, seed=4)
+    assert progress["env_steps"] == again_progress["env_steps"] >= 1500
+    # rounds end on whole episodes, one per actor, so they overshoot their 300 steps; the
+    # updates scale with what arrived: 30 per 300 steps after the 200 of pre-collect
+    exact = 30 * (progress["env_steps"] - 200) / 300
+    assert abs(progress["updates"] - exact) <= 0.5 * progress["iteration"]
+    assert progress["env_steps"] > 200 + 300 * progress["iteration"]  # the overshoot is real
     assert weights.keys() == again_weights.keys()
     for name, tensor in weights.items():
         np.testing.assert_array_equal(tensor, again_weights[name], err_msg=name)

@@ -30,6 +30,8 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--paths", required=True, help="path file, e.g. configs/paths/race.yaml")
     p.add_argument("--planner", default="none", choices=("none", "global"),
                    help="global: mapless grid planner feeds a 1 m local goal (Experiment 2)")
+    p.add_argument("--lookahead", type=float, default=None, metavar="M",
+                   help="with --planner global: local goal distance along the plan (default 1 m)")
     p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
     p.add_argument("--runs", type=int, default=1, help="runs per path (default 1)")
     p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")
@@ -108,7 +110,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         raise ConfigError(msg, where="evaluate", field="--runs")
     records = evaluate(EvalSettings(args.model, args.paths, args.out, args.planner, args.preset,
                                     args.runs, args.seed, args.record_bags, args.backend,
-                                    args.label))
+                                    args.label, args.lookahead))
     print(f"{len(records)} runs -> {args.out}/results.csv, results.md, <path>.png")
     return 0
 

@@ -5,7 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.runner import (
     CLOCK_START_S,
     RunRecord,
@@ -31,6 +33,9 @@ class EvalSettings:
     record_bags: Path | None = None
     backend: str = "sim"
     label: str = ""
+    lookahead: float | None = None
+    """Distance of the planner's local goal along its plan (m; None: PlannerConfig's 1 m).
+    Only with planner="global"."""
 
 
 def evaluate(settings: EvalSettings) -> list[RunRecord]:
@@ -51,6 +56,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     if settings.planner not in ("none", "global"):
         msg = f"expected 'none' or 'global', got {settings.planner!r}"
         raise ConfigError(msg, where="evaluate", field="--planner")
+    planner = _planner_config(settings)
     score = preset(settings.preset)
     path_set = load_paths(settings.paths)
     if settings.record_bags is not None:  # fail before driving, not after the first paths
@@ -62,7 +68,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                     raise ConfigError(msg, where=bag, field="--record-bags")
     policy = load_policy(settings.model)
     backend = make_backend(settings.backend)
-    env, tap = make_eval_env(backend, score, settings.planner == "global",
+    env, tap = make_eval_env(backend, score, planner,
                              policy.sizes.stack_frame)
     success_radius = EnvConfig().success_radius
     records: list[RunRecord] = []
@@ -97,7 +103,20 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     meta = {"paths": str(Path(settings.paths).resolve()) if Path(settings.paths).is_file()
             else str(settings.paths), "model": str(settings.model), "preset": settings.preset,
             "planner": settings.planner, "runs": settings.runs, "seed": settings.seed,
+            "lookahead": None if planner is None else planner.lookahead,
             "backend": settings.backend, "label": label, "source": "live"}
     write_results(settings.out, rows, traces, path_set, meta,
                   f"Evaluation: {Path(settings.model).name} on {Path(settings.paths).name}")
     return records
+
+
+def _planner_config(settings: EvalSettings) -> PlannerConfig | None:
+    """The planner of --planner global with --lookahead applied; None without a planner."""
+    if settings.planner != "global":
+        if settings.lookahead is not None:
+            msg = f"expected --planner global with a lookahead, got --planner {settings.planner}"
+            raise ConfigError(msg, where="evaluate", field="--lookahead")
+        return None
+    if settings.lookahead is None:
+        return PlannerConfig()
+    return from_dict(PlannerConfig, {"lookahead": settings.lookahead}, where="evaluate")

@@ -99,9 +99,13 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
         return obs
 
 
-def make_eval_env(backend: Backend, score: ScoreConfig, planner: bool, stack_frame: int,
-                  time_step: float = 0.2) -> tuple[gym.Env[np.ndarray, np.ndarray], Tap]:
-    """The env for evaluation: no collision cap, a step cap at the preset's time limit."""
+def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,
+                  stack_frame: int, time_step: float = 0.2
+                  ) -> tuple[gym.Env[np.ndarray, np.ndarray], Tap]:
+    """The env for evaluation: no collision cap, a step cap at the preset's time limit.
+
+    With a ``planner`` config the policy sees the mapless planner's local goal (Experiment 2).
+    """
     from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
     from ros_jackal_ext.envs.wrappers import StackFrame
 
@@ -110,8 +114,8 @@ def make_eval_env(backend: Backend, score: ScoreConfig, planner: bool, stack_fra
     env: gym.Env[np.ndarray, np.ndarray] = MotionControlContinuousLaser(
         backend=tap, max_collision=2**31 - 1, max_step=max_step, time_step=time_step,
         task="fixed")
-    if planner:
-        env = LocalGoal(env, tap)
+    if planner is not None:
+        env = LocalGoal(env, tap, planner)
     if stack_frame > 1:
         env = StackFrame(env, stack_frame)
     return env, tap

@@ -5,7 +5,8 @@ weights version 1; then repeat
 
 1. ingest until ``collect_per_step`` new env steps have arrived (``pre_collect`` more in the
    first round, which upstream collects before its first update),
-2. run ``update_per_step`` TD3 updates (update-to-data 1024 / 4096 = 0.25),
+2. run ``update_per_step`` TD3 updates per ``collect_per_step`` steps ingested (update-to-data
+   1024 / 4096 = 0.25, exact although a round ends on whole episodes),
 3. publish the new weights (actors pick them up at their next episode start),
 4. every ``log_interval`` iterations write TensorBoard, every ``checkpoint_interval`` checkpoint,
 
@@ -150,7 +151,7 @@ class Learner:
                 collect = self._collect_round if self.config.actors.lockstep else self._collect
                 if not collect(self._round_steps()):
                     return False
-                losses = self._update(cfg.update_per_step)
+                losses = self._update(self._round_updates(self.env_steps - window_steps))
                 self.iteration += 1
                 self._publish()
                 self.wall_s = time.monotonic() - started
@@ -178,6 +179,16 @@ class Learner:
         cfg = self.config.training
         target = cfg.collect_per_step + (cfg.pre_collect if self.iteration == 0 else 0)
         return max(0, min(target, cfg.max_steps - self.env_steps))
+
+    def _round_updates(self, collected: int) -> int:
+        """``update_per_step`` per ``collect_per_step`` steps the round ingested, pre_collect aside.
+
+        A round ends on whole episodes, so it ingests a little more than it asked for (with
+        lockstep up to one episode per actor); scaling the updates keeps update-to-data exact.
+        """
+        cfg = self.config.training
+        fresh = collected - (cfg.pre_collect if self.iteration == 0 else 0)
+        return max(0, round(cfg.update_per_step * fresh / cfg.collect_per_step))
 
     def _share(self, target: int) -> int:
         """Lockstep: each actor's env steps of a round of ``target`` steps."""
