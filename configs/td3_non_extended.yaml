@@ -72,3 +72,5 @@ actors:
                                 # ~50k steps (12 policy versions) ahead of the learner; the
                                 # thesis collected synchronously with the current policy
   torch_threads: 1
+  lockstep: false               # true: exact rounds, one config gives one run bit for bit
+                                # (docs/buffer_protocol.md rule 10; as fast on 2 cores)

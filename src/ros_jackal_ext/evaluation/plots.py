@@ -39,7 +39,7 @@ class RunTrace(NamedTuple):
 
 
 def _draw(ax: Axes, world: World, path: TestPath, optimal: np.ndarray,
-          runs: Mapping[str, Sequence[RunTrace]]) -> None:
+          runs: Mapping[str, Sequence[RunTrace]], *, score_in_legend: bool = True) -> None:
     draw_world(ax, world, margin=1.0, show_bounds=False)
     ax.plot(*optimal.T, color="tab:green", lw=1.5, ls="--", label="optimal path", zorder=3)
     for color, (label, traces) in zip(_COLORS, runs.items(), strict=False):
@@ -50,7 +50,7 @@ def _draw(ax: Axes, world: World, path: TestPath, optimal: np.ndarray,
                         label=f"{label} last plan" if first else None)
             ax.plot(*trace.trajectory.T, color=color, lw=1.4, alpha=0.85, zorder=4,
                     label=f"{label} ({trace.score:.1f}%)" if first and len(traces) == 1
-                    else (label if first else None))
+                    and score_in_legend else (label if first else None))
             if len(trace.collisions):
                 ax.scatter(*trace.collisions.T, marker="x", s=60, color="black", zorder=6,
                            label="collision" if first and color == _COLORS[0] else None)
@@ -110,8 +110,13 @@ def plot_comparison(out: str | Path, worlds: Mapping[str, World], paths: Sequenc
     rows = -(-len(paths) // cols)
     fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, 4.6 * rows), squeeze=False)
     for ax, path in zip(axes.flat, paths, strict=False):
-        _draw(ax, worlds[path.world], path, optimal[path.name],
-              {label: by_path.get(path.name, ()) for label, by_path in runs.items()})
+        sets = {label: by_path.get(path.name, ()) for label, by_path in runs.items()}
+        # one figure legend serves every panel, so each panel states its own metrics
+        _draw(ax, worlds[path.world], path, optimal[path.name], sets, score_in_legend=False)
+        metrics = [f"{label}: {np.mean([t.score for t in traces]):.0f} %"
+                   for label, traces in sets.items() if traces]
+        ax.text(0.02, 0.98, "\n".join(metrics), transform=ax.transAxes, va="top", fontsize=7,
+                bbox={"boxstyle": "round", "facecolor": "white", "alpha": 0.85}, zorder=7)
     for ax in list(axes.flat)[len(paths):]:
         ax.axis("off")
     handles, names = axes.flat[0].get_legend_handles_labels()

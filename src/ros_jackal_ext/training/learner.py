@@ -230,7 +230,7 @@ class Learner:
                     if episode.policy_version == self.policy_version and \
                             episode.actor_id in delivered:
                         delivered[episode.actor_id] += episode.length
-                self._write_progress(phase="collecting")
+                self._write_progress(phase=f"round: {len(missing)} actors to go")
                 if not episodes:
                     if time.monotonic() - last_log > WAITING_LOG_S:
                         log.info("lockstep: waiting for actors %s (%d steps each with weights "
