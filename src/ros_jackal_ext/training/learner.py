@@ -10,12 +10,13 @@ weights version 1; then repeat
 3. publish the new weights (actors pick them up at their next episode start),
 4. every ``log_interval`` iterations write TensorBoard, every ``checkpoint_interval`` checkpoint,
 
-until ``max_steps`` env steps, then checkpoint and write stop.json. With ``actors.lockstep`` a
-round is exact: each weights file carries ``round_steps``, every actor's share of the round, and
-step 1 waits for all ``num_actors`` shares and adds them in (actor, seq) order, so the run no
-longer depends on process timing. SIGINT/SIGTERM end the run
+until ``max_steps`` env steps, then checkpoint and write stop.json. SIGINT/SIGTERM end the run
 early with a checkpoint, so ``--resume`` loses nothing. ``LOGDIR/progress.json`` holds the
 counters for the ``train`` supervisor's progress bar.
+
+With ``actors.lockstep`` a round is exact: each weights file carries ``round_steps``, every
+actor's share of the round, and step 1 waits for all ``num_actors`` shares and adds them in
+(actor, seq) order, so the run no longer depends on process timing.
 """
 
 from __future__ import annotations
