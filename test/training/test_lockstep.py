@@ -17,6 +17,7 @@ import yaml
 from conftest import cli, run_config_dict, wait_for
 
 from ros_jackal_ext.rl_algos.nets import Actor
+from ros_jackal_ext.training import checkpoints as ckpt
 from ros_jackal_ext.training.buffer_dir import BufferDir, Policy
 from ros_jackal_ext.training.curves import load_scalars
 from ros_jackal_ext.training.episode_file import EpisodeSpec
@@ -120,3 +121,46 @@ def test_an_actor_collects_its_share_then_waits_even_across_kill_9(
     assert [e.seq for e in episodes] == list(range(written + 1))
     assert {e.policy_version for e in episodes[:-1]} == {1}
     assert episodes[-1].policy_version == 2
+
+
+def test_a_lockstep_run_resumes_after_kill_9_of_learner_and_actors(tmp_path: Path,
+                                                              arena_world: Path) -> None:
+    data = run_config_dict(arena_world, training={
+        "max_steps": 2500, "pre_collect": 200, "collect_per_step": 300, "update_per_step": 30,
+        "checkpoint_interval": 2}, actors={"lockstep": True, "max_pending": 2})
+    config = tmp_path / "run.yaml"
+    config.write_text(yaml.safe_dump(data))
+    buffer_dir, logdir = tmp_path / "buffer", tmp_path / "logs"
+    buffer = BufferDir(buffer_dir)
+    args = ("--config", str(config), "--actors", "2", "--buffer", str(buffer_dir),
+            "--logdir", str(logdir))
+    first = [cli("learner", *args)] + [cli("actor", "--buffer", str(buffer_dir), "--id", str(k))
+                                       for k in (0, 1)]
+
+    def checkpoint_state() -> dict:
+        latest = ckpt.latest_checkpoint(logdir)
+        if latest is None:
+            return {"policy_version": 1 << 30}
+        return json.loads((latest / "state.json").read_text())["learner"]
+
+    try:  # weights newer than the checkpoint are out: a resumed learner must not reuse them
+        wait_for(lambda: (buffer.latest_policy_version() or 0) > checkpoint_state()[
+            "policy_version"], 120, "weights published after a checkpoint")
+    finally:
+        for proc in first:  # the learner and both actors, with no chance to checkpoint
+            proc.send_signal(signal.SIGKILL)
+            proc.wait()
+    published, saved = buffer.latest_policy_version(), checkpoint_state()
+    assert published is not None
+    assert published > saved["policy_version"]
+    second = cli("train", *args, "--resume")
+    out, _ = second.communicate(timeout=300)
+    assert second.returncode == 0, out.decode()[-3000:]
+    progress = json.loads(progress_path(logdir).read_text())
+    assert progress["phase"] == "finished"
+    assert progress["env_steps"] >= 2500
+    assert progress["episodes"] == sum(seq + 1 for seq in buffer.read_ledger().values())
+    # numbering carried on after the killed run's newest weights: one at the restart, then one
+    # per iteration after the checkpoint's
+    assert buffer.latest_policy_version() == published + 1 + progress["iteration"] - \
+        saved["iteration"]

@@ -127,7 +127,11 @@ class Learner:
             raise ConfigError(msg, where=path, field="run_id")
         self.replay = restored.replay
         self.env_steps, self.iteration = int(state["env_steps"]), int(state["iteration"])
-        self.policy_version, self.wall_s = int(state["policy_version"]), float(state["wall_s"])
+        # versions published after the checkpoint exist: never reuse their numbers, or an actor
+        # holding one would not reload (and a lockstep actor would count its old share)
+        self.policy_version = max(int(state["policy_version"]),
+                                  self.buffer.latest_policy_version() or 0)
+        self.wall_s = float(state["wall_s"])
         self.stats.load_state(state["stats"])
         self.rng = ckpt.restore_numpy_rng(state["rng"])
         log.info("resumed from %s at %d env steps", path, self.env_steps)
