@@ -73,4 +73,4 @@ actors:
                                 # thesis collected synchronously with the current policy
   torch_threads: 1
   lockstep: false               # true: exact rounds, one config gives one run bit for bit
-                                # (docs/buffer_protocol.md rule 10; as fast on 2 cores)
+                                # (docs/buffer_protocol.md rule 10; 0.75x the steps/s)
