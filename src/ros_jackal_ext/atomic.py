@@ -16,7 +16,7 @@ import os
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
-from typing import BinaryIO
+from typing import Any, BinaryIO
 
 __all__ = [
     "FILE_MODE",
@@ -86,6 +86,16 @@ def atomic_write_bytes(path: str | Path, data: bytes, *, overwrite: bool = True)
 def atomic_write_text(path: str | Path, text: str, *, overwrite: bool = True) -> None:
     """Write UTF-8 ``text`` to ``path`` atomically (see atomic_write)."""
     atomic_write_bytes(path, text.encode("utf-8"), overwrite=overwrite)
+
+
+def atomic_savefig(fig: Any, path: str | Path, **savefig_kwargs: Any) -> None:
+    """``fig.savefig`` through atomic_write, so a viewer never opens half a PNG.
+
+    ``format`` defaults to the path's suffix (png without one); matplotlib is the caller's.
+    """
+    savefig_kwargs.setdefault("format", Path(path).suffix.lstrip(".") or "png")
+    with atomic_write(path) as handle:
+        fig.savefig(handle, **savefig_kwargs)
 
 
 def fsync_path(path: Path) -> None:

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import shapely
 
-from ros_jackal_ext.atomic import atomic_write
+from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.tasks import RandomTask
 from ros_jackal_ext.evaluation.optimal import VisibilityGraph, grown_obstacles
@@ -101,7 +101,6 @@ def plot_difficulty(rows: Sequence[WorldDifficulty], success: Mapping[str, float
     fig.suptitle("Per-world success against task difficulty (dots: world number)")
     axes[0].set_ylim(-0.02, 1.05)
     out = Path(output)
-    with atomic_write(out) as handle:
-        fig.savefig(handle, format="png", dpi=120)
+    atomic_savefig(fig, out, format="png", dpi=120)
     plt.close(fig)
     return out

@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 
-from ros_jackal_ext.atomic import atomic_write
+from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.sim.geometry import World
 from ros_jackal_ext.sim.render import draw_world
@@ -134,6 +134,5 @@ def _include(ax: Axes, points: np.ndarray, margin: float = 1.0) -> None:
 
 
 def _save(fig: plt.Figure, out: str | Path) -> None:
-    with atomic_write(out) as handle:
-        fig.savefig(handle, format="png", dpi=110)
+    atomic_savefig(fig, out, format="png", dpi=110)
     plt.close(fig)

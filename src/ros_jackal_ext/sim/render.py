@@ -24,7 +24,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon
 from skimage.draw import disk, line, polygon
 
-from ros_jackal_ext.atomic import atomic_write
+from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.sim.geometry import Bounds, Pose2D, World
 
 if TYPE_CHECKING:  # lidar pulls in numba; drawing does not need it
@@ -135,7 +135,7 @@ def render_world(world: World, path: str | Path | None = None, *, pose: Pose2D |
     ax.set_ylabel("y [m]")
     ax.set_title(title if title is not None else world.name)
     if path is not None:
-        _save(fig, path, bbox_inches="tight")
+        atomic_savefig(fig, path, bbox_inches="tight")
     return fig
 
 
@@ -240,11 +240,6 @@ def render_sheet(worlds: Sequence[World], path: str | Path | None = None, *, col
         ax.tick_params(labelsize=6)
     fig.tight_layout()
     if path is not None:
-        _save(fig, path)
+        atomic_savefig(fig, path)
     return fig
 
-
-def _save(fig: Figure, path: str | Path, **kwargs: object) -> None:
-    """Write atomically, like every file the package writes; the suffix picks the format."""
-    with atomic_write(path) as handle:
-        fig.savefig(handle, format=Path(path).suffix.lstrip(".") or "png", **kwargs)

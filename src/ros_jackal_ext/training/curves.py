@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ros_jackal_ext.atomic import atomic_write
+from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.errors import ConfigError
 
 __all__ = ["load_scalar", "load_scalars", "plot_curves", "steps_to_reach"]
@@ -98,7 +98,6 @@ def plot_curves(logdirs: Sequence[str | Path], output: str | Path,
     axes[0].legend(loc="lower right")  # success rises: the bottom right stays empty
     axes[1].legend(loc="upper right")
     out = Path(output)
-    with atomic_write(out) as handle:
-        fig.savefig(handle, format="png", dpi=120)
+    atomic_savefig(fig, out, format="png", dpi=120)
     plt.close(fig)
     return out
