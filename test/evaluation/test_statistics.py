@@ -8,6 +8,9 @@ from ros_jackal_ext.evaluation.statistics import (
     mcnemar_exact,
     mean_sd,
     pair_by_name,
+    paired_tests,
+    paired_tests_markdown,
+    success_with_ci,
     wilcoxon_signed_rank,
     wilson_interval,
 )
@@ -111,3 +114,47 @@ def test_format_p():
     assert format_p(0.041259765625) == "0.0413"
     assert format_p(1e-5) == "< 0.001"
     assert format_p(math.nan) == "n/a"
+
+
+def _rows(successes, scores, prefix="path_"):
+    return [{"path": f"{prefix}{i + 1}", "run": "0", "success": "yes" if ok else "no",
+             "score": f"{score:.2f}"} for i, (ok, score) in enumerate(zip(successes, scores,
+                                                                             strict=True))]
+
+
+def test_success_with_ci_states_counts_and_interval():
+    rows = _rows([True] * 5 + [False] * 5, [100.0] * 5 + [0.0] * 5)
+    assert success_with_ci(rows) == "0.50 (95 % CI 0.24-0.76, 5/10)"
+
+
+def test_results_table_reports_the_wilson_ci_beside_the_success_rate():
+    from ros_jackal_ext.evaluation.report import results_markdown
+
+    base = {"time_s": "10.0", "distance_m": "12.0", "collisions": "0", "reached": "yes",
+            "failure": "", "distance_penalty": "0.00", "time_penalty": "0.00",
+            "collision_penalty": "0.00", "spl": "0.9", "barn_metric_2x": "0.5"}
+    rows = [base | r for r in _rows([True, True, False], [100.0, 100.0, 0.0])]
+    md = results_markdown(rows, "t", "s")
+    assert "| Success rate | 0.67 (95 % CI 0.21-0.94, 2/3) |" in md
+
+
+def test_paired_tests_markdown_pairs_paths_by_name():
+    # first set wins 6 paths the second fails, loses 1: McNemar p = 0.125; scores by path name
+    first = _rows([True] * 7 + [False] * 3, [100.0] * 7 + [0.0] * 3)
+    second = _rows([True] + [False] * 6 + [True] + [False] * 2, [90.0] + [0.0] * 6 + [80.0, 0, 0])
+    second = list(reversed(second))  # order must not matter
+    mc, wx = paired_tests(first, second)
+    assert (mc.n_pairs, mc.only_a, mc.only_b, mc.p_value) == (10, 6, 1, pytest.approx(0.125))
+    assert wx.n_nonzero == 8
+    md = paired_tests_markdown([first, second], ["extended", "non-extended"])
+    assert "| non-extended | 10 | 6 / 1 | 0.125 |" in md
+    assert md.count("\n| ") == 2  # header and one row (the separator starts with |---)
+
+
+def test_paired_tests_say_identical_sets_do_not_differ():
+    rows = _rows([True, False, True], [100.0, 0.0, 57.6])
+    md = paired_tests_markdown([rows, rows, _rows([False] * 3, [0.0] * 3)], ["a", "b", "c"])
+    b_line, c_line = (line for line in md.splitlines() if line.startswith(("| b", "| c")))
+    assert "all differences are zero" in b_line
+    assert b_line.endswith("| no |")
+    assert "0 / 0" not in c_line and "2 / 0" in c_line

@@ -11,6 +11,7 @@ from ros_jackal_ext.evaluation.outputs import read_results, worlds_of
 from ros_jackal_ext.evaluation.paths import PathSet, optimal_paths
 from ros_jackal_ext.evaluation.plots import plot_comparison
 from ros_jackal_ext.evaluation.report import compare_markdown
+from ros_jackal_ext.evaluation.statistics import paired_tests_markdown
 
 __all__ = ["compare"]
 
@@ -35,8 +36,9 @@ def compare(dirs: Sequence[Path], labels: Sequence[str] | None = None,
         raise ConfigError(msg, where="compare", field="--labels")
     target = out or dirs[0]
     target.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(target / "compare.md",
-                      compare_markdown([r.rows for r in results], names))
+    tables = [r.rows for r in results]
+    atomic_write_text(target / "compare.md",  # statistics: McNemar + Wilcoxon vs the first set
+                      compare_markdown(tables, names) + "\n" + paired_tests_markdown(tables, names))
     first = results[0].paths
     shown = PathSet(tuple(p for p in first.paths if p.name in results[0].traces), first.world,
                     first.clearance)

@@ -29,6 +29,7 @@ from ros_jackal_ext.evaluation.score import (
     navigation_score,
     spl,
 )
+from ros_jackal_ext.evaluation.statistics import success_with_ci
 
 __all__ = ["COLUMNS", "compare_markdown", "read_csv", "result_row", "results_markdown",
            "summary", "write_csv"]
@@ -129,7 +130,8 @@ def results_markdown(rows: Sequence[Row], title: str, settings: str) -> str:
     lines += ["", "## Summary (Table 4.8, mean ± SD over all runs)", "",
               "| Metric | Mean ± SD |", "|---|---|"]
     for key, (mean, sd) in summary(rows).items():
-        lines.append(f"| {_SUMMARY_LABELS[key]} | {_mean_sd(mean, sd)} |")
+        cell = success_with_ci(rows) if key == "success" else _mean_sd(mean, sd)  # Wilson CI
+        lines.append(f"| {_SUMMARY_LABELS[key]} | {cell} |")
     if multi:
         lines += ["", "## Per path (mean ± SD over runs)", "",
                   "| Path | Time (s) | Distance (m) | Collisions | Metric (%) | Success |",
@@ -159,7 +161,9 @@ def compare_markdown(results: Sequence[Sequence[Row]], labels: Sequence[str]) ->
               "| Metric | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
     sums = [summary(rows) for rows in results]
     for key, label in _SUMMARY_LABELS.items():
-        lines.append(f"| {label} | " + " | ".join(_mean_sd(*s[key]) for s in sums) + " |")
+        cells = [success_with_ci(rows) if key == "success" else _mean_sd(*s[key])  # Wilson CI
+                 for rows, s in zip(results, sums, strict=True)]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 

@@ -32,7 +32,11 @@ from scipy import stats
 from ros_jackal_ext.errors import ConfigError
 
 __all__ = ["McNemarResult", "WilcoxonResult", "format_p", "mcnemar_exact", "mean_sd",
-           "pair_by_name", "wilcoxon_signed_rank", "wilson_interval"]
+           "pair_by_name", "paired_tests", "paired_tests_markdown", "success_with_ci",
+           "wilcoxon_signed_rank", "wilson_interval"]
+
+Row = Mapping[str, str]
+"""A results.csv row (evaluation.report): uses ``path``, ``success`` (yes/no) and ``score``."""
 
 Z_95 = 1.959963984540054
 """Two-sided 95 % standard normal quantile (scipy.stats.norm.ppf(0.975))."""
@@ -165,3 +169,61 @@ def format_p(p: float) -> str:
     if math.isnan(p):
         return "n/a"
     return "< 0.001" if p < 1e-3 else f"{p:.3g}"
+
+
+def success_with_ci(rows: Sequence[Row]) -> str:
+    """``0.50 (95 % CI 0.24-0.76, 5/10)``: the success rate of result rows and its Wilson CI.
+
+    Every row (run) counts as one trial; repeated runs of a deterministic policy on one path are
+    identical, so for the CI of a path set run it once per path.
+    """
+    k, n = sum(r["success"] == "yes" for r in rows), len(rows)
+    if n == 0:
+        return "n/a (0 runs)"
+    low, high = wilson_interval(k, n)
+    return f"{k / n:.2f} (95 % CI {low:.2f}-{high:.2f}, {k}/{n})"
+
+
+def paired_tests(a: Sequence[Row], b: Sequence[Row]) -> tuple[McNemarResult, WilcoxonResult]:
+    """McNemar on per-path success and Wilcoxon on per-path score of two result sets.
+
+    Paths are paired by name (paths only one set ran are left out); repeated runs of a path are
+    averaged first, and a path's success is its majority over runs (ties count as failure).
+    """
+    def by_path(rows: Sequence[Row], key: str) -> dict[str, list[float]]:
+        out: dict[str, list[float]] = {}
+        for r in rows:
+            value = float(r[key] == "yes") if key == "success" else float(r[key])
+            out.setdefault(r["path"], []).append(value)
+        return out
+
+    _, success_a, success_b = pair_by_name(by_path(a, "success"), by_path(b, "success"))
+    _, score_a, score_b = pair_by_name(by_path(a, "score"), by_path(b, "score"))
+    return (mcnemar_exact(list(success_a > 0.5), list(success_b > 0.5)),
+            wilcoxon_signed_rank(list(score_a), list(score_b)))
+
+
+def paired_tests_markdown(results: Sequence[Sequence[Row]], labels: Sequence[str]) -> str:
+    """A compare.md section: every set against the first, McNemar and Wilcoxon, both two-sided.
+
+    "differ" is stated at the 5 % level of each test on its own (no correction for the two
+    tests or for several sets; with many comparisons read the p-values, not the verdict).
+    """
+    lines = ["## Paired tests against " + labels[0] + " (two-sided, per path)", "",
+             "| Set | Paths paired | Success: only first / only this | McNemar exact p | "
+             "Score: non-zero diffs, median diff | Wilcoxon p | Differ at 5 %? |",
+             "|---|---|---|---|---|---|---|"]
+    for rows, label in zip(results[1:], labels[1:], strict=True):
+        mc, wx = paired_tests(results[0], rows)
+        verdict = [name for name, p in (("success", mc.p_value), ("score", wx.p_value))
+                   if p < 0.05]
+        lines.append(
+            f"| {label} | {mc.n_pairs} | {mc.only_a} / {mc.only_b} | {format_p(mc.p_value)} | "
+            f"{wx.n_nonzero}, {wx.median_difference:+.2f} | {format_p(wx.p_value)}"
+            f"{' (' + wx.note + ')' if wx.note else ''} | "
+            f"{'yes: ' + ', '.join(verdict) if verdict else 'no'} |")
+    lines += ["", "McNemar: exact binomial test on the paths where exactly one set succeeded. "
+              "Wilcoxon: signed-rank test on the per-path score differences (first - this), "
+              "zero differences dropped. Few paths give little power: 'no' means no evidence "
+              "of a difference, not evidence of none."]
+    return "\n".join(lines) + "\n"
