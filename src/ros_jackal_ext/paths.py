@@ -2,7 +2,9 @@
 
 The root is found from ``ROS_JACKAL_EXT_ROOT``, else by walking up from this file to the directory
 holding ``package.xml`` (editable and devel installs), else through rospkg (installed catkin
-package). World names resolve against ``worlds/``; anything else is treated as a path.
+package). World names resolve against ``worlds/``; anything else is treated as a path. Model
+names (no ``/``, no suffix: ``extended``) resolve to ``models/<name>.safetensors``, the shipped
+actors with their model cards ``models/<name>.yaml``.
 """
 
 from __future__ import annotations
@@ -11,9 +13,12 @@ import functools
 import os
 from pathlib import Path
 
-from ros_jackal_ext.errors import WorldError
+from ros_jackal_ext.errors import ConfigError, WorldError
 
-__all__ = ["configs_dir", "package_root", "resolve_world", "world_names", "worlds_dir"]
+__all__ = ["MODEL_SUFFIX", "configs_dir", "is_model_name", "model_names", "models_dir",
+           "package_root", "resolve_model", "resolve_world", "world_names", "worlds_dir"]
+
+MODEL_SUFFIX = ".safetensors"
 
 
 @functools.cache
@@ -67,6 +72,44 @@ def resolve_world(world: str | Path) -> Path:
     known = ", ".join(world_names()[:8])
     msg = f"no such world file or name in {worlds_dir()} (known: {known}, ...)"
     raise WorldError(msg, where=str(world))
+
+
+def models_dir() -> Path:
+    """The directory of the shipped actors and their cards (``models/``)."""
+    return package_root() / "models"
+
+
+def model_names() -> list[str]:
+    """Names of the actors shipped in models/ (``<name>.safetensors``), sorted naturally."""
+    folder = models_dir()
+    names = [p.stem for p in folder.glob(f"*{MODEL_SUFFIX}")] if folder.is_dir() else []
+    return sorted(names, key=_natural_key)
+
+
+def is_model_name(name_or_path: str | Path) -> bool:
+    """True for a bare model name: no directory part (``/``) and no suffix (``extended``)."""
+    text = str(name_or_path)
+    return bool(text) and "/" not in text and "\\" not in text and not Path(text).suffix
+
+
+def resolve_model(name_or_path: str | Path) -> Path:
+    """``extended`` -> ``<root>/models/extended.safetensors``; anything else is returned as a path.
+
+    A name is resolved (and must exist) so that ``--model extended`` and ``model:=extended`` work
+    from any directory; paths are left to the caller (``load_policy`` names a missing file).
+
+    Raises:
+        ConfigError: a name with no ``models/<name>.safetensors`` (the message lists the names).
+    """
+    if not is_model_name(name_or_path):
+        return Path(name_or_path)
+    path = models_dir() / f"{name_or_path}{MODEL_SUFFIX}"
+    if path.is_file():
+        return path
+    known = ", ".join(model_names()) or "none yet"
+    msg = (f"expected a shipped model name ({known}) or a path to a {MODEL_SUFFIX} file, got "
+           f"{str(name_or_path)!r} (no {path})")
+    raise ConfigError(msg, where="models", field="model")
 
 
 def _natural_key(name: str) -> list[object]:
