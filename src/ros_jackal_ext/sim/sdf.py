@@ -17,11 +17,13 @@ from pathlib import Path
 from xml.etree.ElementTree import Element, ParseError
 from xml.sax.saxutils import quoteattr
 
+import defusedxml
 import defusedxml.ElementTree as SafeET
 import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import WorldError
+from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
 from ros_jackal_ext.sim.geometry import Box, Cylinder, Shape, World
 
 __all__ = ["load_world", "save_world", "world_to_sdf"]
@@ -29,6 +31,10 @@ __all__ = ["load_world", "save_world", "world_to_sdf"]
 _LOG = logging.getLogger(__name__)
 _UNSUPPORTED = ("mesh", "sphere", "polyline", "heightmap", "capsule", "ellipsoid", "image")
 _MAX_TILT = 1e-2  # rad; a more tilted shape no longer has a vertical extruded cross-section
+MAX_EXTENT_M = 10_000.0
+"""Largest accepted |coordinate| and size (m): worlds are tens of metres, not a typo's 1e30."""
+MAX_WORLD_BYTES = 256 << 20
+"""Largest world file read (BARN worlds are a few hundred kB)."""
 
 
 @dataclass(frozen=True)
@@ -83,7 +89,17 @@ class _Reader:
         if len(values) != count:
             msg = f"expected {count} numbers, got {elem.text!r}"
             raise WorldError(msg, where=self.path, field=tag)
+        if not all(math.isfinite(v) and abs(v) <= MAX_EXTENT_M for v in values):
+            msg = f"expected {count} finite numbers within +-{MAX_EXTENT_M:g}, got {elem.text!r}"
+            raise WorldError(msg, where=self.path, field=tag)
         return values
+
+    def sizes(self, values: list[float], names: tuple[str, ...], where: str) -> None:
+        """Sizes (after scaling) must be positive and at most MAX_EXTENT_M metres."""
+        for value, name in zip(values, names, strict=True):
+            if not (0.0 < value <= MAX_EXTENT_M):
+                msg = f"expected a size in (0, {MAX_EXTENT_M:g}] m, got {value!r}"
+                raise WorldError(msg, where=self.path, field=f"{where}/{name}")
 
     def pose(self, parent: Element, where: str) -> _Pose | None:
         elem = parent.find("pose")
@@ -136,6 +152,8 @@ class _Reader:
             return  # the ground plane: the LiDAR plane never meets it
         if "box" in kinds and geometry is not None:
             sx, sy, sz = self.floats(_child(geometry, "box", "size"), f"{where}/box/size", 3)
+            self.sizes([sx * scale[0], sy * scale[1], sz * scale[2]],
+                       ("box/size[x]", "box/size[y]", "box/size[z]"), where)
             shape: Shape = Box(model, float(pose.pos[0]), float(pose.pos[1]), pose.yaw,
                                sx * scale[0], sy * scale[1], sz * scale[2],
                                z=float(pose.pos[2]), static=static, name=label)
@@ -144,6 +162,8 @@ class _Reader:
             assert cyl is not None
             radius = self.floats(_child(cyl, None, "radius"), f"{where}/cylinder/radius", 1)[0]
             length = self.floats(_child(cyl, None, "length"), f"{where}/cylinder/length", 1)[0]
+            self.sizes([radius * max(scale[0], scale[1]), length * scale[2]],
+                       ("cylinder/radius", "cylinder/length"), where)
             # Gazebo's CylinderShape::SetScale scales the radius by max(sx, sy).
             shape = Cylinder(model, float(pose.pos[0]), float(pose.pos[1]),
                              radius * max(scale[0], scale[1]), length * scale[2],
@@ -185,10 +205,16 @@ def load_world(path: str | Path, *, skip_unsupported: bool = False) -> World:
         WorldError: missing or malformed file, or unsupported models (all of them are named).
     """
     source = Path(path)
-    try:
-        root = SafeET.parse(source).getroot()
+    try:  # read first, never through the parser's open(): a FIFO would block it for good
+        root = SafeET.fromstring(read_regular_bytes(source, limit=MAX_WORLD_BYTES))
     except FileNotFoundError as err:
         msg = "expected an existing SDF world file, got no such file"
+        raise WorldError(msg, where=source) from err
+    except NotRegularFileError as err:
+        raise WorldError(str(err).removeprefix(f"{source}: "), where=source) from err
+    except defusedxml.DefusedXmlException as err:  # DTD entities, external references (XXE)
+        msg = (f"expected SDF XML without DTD entities or external references, got "
+               f"{type(err).__name__} ({err}); refused for safety")
         raise WorldError(msg, where=source) from err
     except (ParseError, OSError) as err:
         msg = f"expected well-formed SDF XML, got {err}"

@@ -10,7 +10,10 @@ the same schedule.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import logging
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -20,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from ros_jackal_ext.errors import BufferError
-from ros_jackal_ext.training.buffer_dir import BufferDir
+from ros_jackal_ext.training.buffer_dir import BufferDir, retry_when_disk_full
 from ros_jackal_ext.training.config import RunConfig, run_config_from_dict
 from ros_jackal_ext.training.episode_file import Episode, write_episode
 
@@ -96,7 +99,7 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
     low, high = env.action_space.low, env.action_space.high
     actor = nets.Actor(config.td3.sizes)
     policy = serialize.Policy(actor, low, high)
-    buffer.actor_dir(actor_id).mkdir(parents=True, exist_ok=True)
+    buffer.prepare_actor_dir(actor_id)
     buffer.clean_temporaries(actor_id)
     seq = first_seq = buffer.next_seq(actor_id)
     version, noise, episodes, steps = -1, 0.0, 0, 0
@@ -107,9 +110,7 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
         while (max_episodes is None or episodes < max_episodes) and not buffer.stop_requested():
             if not _wait_for_slot(buffer, actor_id, config, should_stop):
                 break
-            if buffer.run_id() != run_id:
-                msg = f"expected run {run_id}, got {buffer.run_id()}"
-                raise BufferError(msg, where=buffer.run_path, field="run_id")
+            _check_run_id(buffer, run_id)
             latest = buffer.latest_policy_version()
             if latest is not None and latest != version:  # reload at episode start only
                 shipped = buffer.load_policy()
@@ -122,15 +123,19 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
             if version < 0 or (share is not None and round_steps >= share):
                 time.sleep(config.actors.poll_interval_s)  # no weights yet, or share delivered
                 continue
+            seq = _free_seq(buffer, actor_id, seq)
             world = world_for_episode(worlds, config.env.seed, actor_id, seq)
             episode = _rollout(env, policy, world, noise, actor_id, seq, run_id, version,
                                episode_seed(config.env.seed, actor_id, seq), should_stop)
             if episode is None:
                 break
-            write_episode(buffer.episode_path(actor_id, seq), episode)
-            seq += 1
+            seq = _publish(buffer, episode, config, should_stop)
             round_steps += episode.length
-            buffer.save_actor_state(actor_id, seq, round_version, round_steps)
+            retry_when_disk_full(
+                functools.partial(buffer.save_actor_state, actor_id, seq, round_version,
+                                  round_steps),
+                buffer.actor_dir(actor_id) / "state.json", config.actors.disk_full_timeout_s,
+                should_stop)
             episodes += 1
             steps += episode.length
     finally:
@@ -138,10 +143,64 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
     return ActorReport(episodes=episodes, steps=steps, first_seq=first_seq, next_seq=seq)
 
 
+def _check_run_id(buffer: BufferDir, run_id: str) -> None:
+    """Refuse to go on if the directory now belongs to another run.
+
+    A corrupt run.json is only reported: the learner rewrites it when it starts.
+    """
+    try:
+        current = buffer.run_id()
+    except BufferError as err:
+        log.warning("%s; carrying on with run %s", err, run_id)
+        return
+    if current != run_id:
+        msg = f"expected run {run_id}, got {current}"
+        raise BufferError(msg, where=buffer.run_path, field="run_id")
+
+
+def _free_seq(buffer: BufferDir, actor_id: int, seq: int) -> int:
+    """``seq``, or the next number whose file name nobody has taken.
+
+    A stray file may sit there: an actor never overwrites, and must not crash on it either.
+    """
+    while os.path.lexists(buffer.episode_path(actor_id, seq)):
+        log.warning("%s exists but this actor did not write it; skipping number %d",
+                    buffer.episode_path(actor_id, seq), seq)
+        seq += 1
+    return seq
+
+
+def _publish(buffer: BufferDir, episode: Episode, config: RunConfig,
+             should_stop: Callable[[], bool]) -> int:
+    """Write the episode under the first free number from its own; returns the next number.
+
+    A file that appeared under its name during the rollout moves the episode to the next free
+    number (renumbered in its metadata too), so nothing is overwritten and nothing is lost. On a
+    full disk the write is retried (``actors.disk_full_timeout_s``).
+    """
+    while True:
+        path = buffer.episode_path(episode.actor_id, episode.seq)
+        try:
+            retry_when_disk_full(functools.partial(write_episode, path, episode), path,
+                                 config.actors.disk_full_timeout_s, should_stop)
+        except FileExistsError:
+            seq = _free_seq(buffer, episode.actor_id, episode.seq)
+            episode = dataclasses.replace(episode, seq=seq)
+            continue
+        return episode.seq + 1
+
+
 def _wait_for_run(buffer: BufferDir, should_stop: Callable[[], bool]
                   ) -> tuple[RunConfig, str]:
+    warned = False
     while True:
-        found = buffer.read_run()
+        try:
+            found = buffer.read_run()
+        except BufferError as err:  # corrupt run.json/config.yaml: the learner rewrites them
+            if not warned:
+                log.warning("%s; waiting for the learner to publish them again", err)
+                warned = True
+            found = None
         if found is not None:
             data, run_id = found
             return run_config_from_dict(data, where=buffer.config_path), run_id

@@ -21,30 +21,40 @@ ever unpickled: weights and episodes are safetensors, everything else JSON or YA
 
 from __future__ import annotations
 
+import errno
 import json
 import logging
+import os
 import re
+import stat
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import safetensors.torch
 import torch
 import yaml
-from safetensors import safe_open
 
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text, is_temporary
 from ros_jackal_ext.errors import BufferError
+from ros_jackal_ext.files import NotRegularFileError, file_kind, read_regular_bytes
 
-__all__ = ["POLICY_FORMAT", "BufferDir", "Policy"]
+__all__ = ["POLICY_FORMAT", "BufferDir", "Policy", "retry_when_disk_full", "storage_error"]
 
 log = logging.getLogger(__name__)
 
 POLICY_FORMAT = "ros_jackal_ext.policy"
 POLICY_VERSION = 1
-_EPISODE_RE = re.compile(r"^episode_(\d{8,})\.safetensors$")
-_ACTOR_RE = re.compile(r"^actor_(\d+)$")
+# used with fullmatch only: "$" would accept a name that ends in a newline
+_EPISODE_RE = re.compile(r"episode_(\d{8,})\.safetensors")
+_ACTOR_RE = re.compile(r"actor_(\d+)")
+_POLICY_RE = re.compile(r"actor_(\d+)\.safetensors")
+JSON_LIMIT = 1 << 20
+"""The learner's and actors' JSON files are tiny; a bigger one is not theirs (never read whole)."""
+POLICY_LIMIT = 1 << 30
+"""Largest weights file an actor reads (the thesis actor is a few MB)."""
 
 
 @dataclass(frozen=True)
@@ -58,7 +68,106 @@ class Policy:
 
 
 def _read_json(path: Path) -> Any:
-    return json.loads(path.read_text(encoding="utf-8"))
+    """Parse a small JSON file of the protocol; never follows a symlink or opens a FIFO.
+
+    Raises:
+        FileNotFoundError: no such file.
+        BufferError: the path is not a regular file, or its content is not JSON.
+    """
+    try:
+        data = read_regular_bytes(path, limit=JSON_LIMIT, no_follow=True)
+        return json.loads(data.decode("utf-8"))
+    except FileNotFoundError:
+        raise
+    except NotRegularFileError as err:
+        raise BufferError(str(err).removeprefix(f"{path}: "), where=path) from err
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        msg = f"expected a JSON file, got {err}"
+        raise BufferError(msg, where=path) from err
+
+
+def _read_json_or(path: Path, default: Any, what: str) -> Any:
+    """``_read_json``, or ``default`` with a warning for a corrupt file (recovered from disk)."""
+    try:
+        return _read_json(path)
+    except FileNotFoundError:
+        return default
+    except BufferError as err:
+        log.warning("%s; %s", err, what)
+        return default
+
+
+_FULL = frozenset({errno.ENOSPC, errno.EDQUOT})
+DISK_RETRY_S = 5.0
+"""Seconds between an actor's tries to write on a full disk."""
+T = TypeVar("T")
+
+
+def storage_error(err: OSError, where: str | Path) -> BufferError | None:
+    """The one-line error for a full or read-only file system (None for any other OSError).
+
+    Writes are atomic, so what was written before survives, and ``--resume`` continues exactly.
+    """
+    if err.errno in _FULL:
+        msg = (f"expected free space to write, got {os.strerror(err.errno)}; free space on that "
+               "file system, then continue with --resume (nothing written so far is lost)")
+        return BufferError(msg, where=where)
+    if err.errno == errno.EROFS:
+        msg = ("expected a writable file system, got a read-only one; remount it read-write or "
+               "choose another directory, then continue with --resume")
+        return BufferError(msg, where=where)
+    return None
+
+
+def retry_when_disk_full(action: Callable[[], T], where: str | Path, timeout_s: float,
+                         should_stop: Callable[[], bool] = lambda: False,
+                         retry_s: float = DISK_RETRY_S) -> T:
+    """Run ``action``; while it fails with a full disk, warn and retry every ``retry_s``.
+
+    An actor's episode is worth waiting for: someone may free space. After ``timeout_s`` (or
+    when told to stop) the full disk becomes :func:`storage_error`'s one-line error; a read-only
+    file system is that error at once. Other errors pass through unchanged.
+
+    Raises:
+        BufferError: the disk stayed full for ``timeout_s``, or the file system is read-only.
+    """
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            return action()
+        except OSError as err:
+            error = storage_error(err, where)
+            if error is None:
+                raise
+            left = deadline - time.monotonic()
+            if err.errno not in _FULL or left <= 0 or should_stop():
+                raise error from err
+            log.warning("%s: disk full (%s); retrying every %g s for %.0f s more", where,
+                        os.strerror(err.errno), retry_s, left)
+            end = time.monotonic() + min(retry_s, left)
+            while time.monotonic() < end and not should_stop():
+                time.sleep(min(0.1, retry_s))
+
+
+def is_real_dir(path: Path) -> bool:
+    """True for a directory that is not a symlink (lstat): only those are listed or written."""
+    try:
+        return stat.S_ISDIR(os.lstat(path).st_mode)
+    except FileNotFoundError:
+        return False
+
+
+def is_regular(path: Path) -> bool:
+    """True for a regular file that is not a symlink (lstat, never opens it)."""
+    try:
+        return stat.S_ISREG(os.lstat(path).st_mode)
+    except FileNotFoundError:
+        return False
+
+
+def kind_of(path: Path) -> str:
+    """'a FIFO', 'a symlink', ... of ``path`` itself (lstat), for quarantine reasons."""
+    return file_kind(os.lstat(path).st_mode)
 
 
 def _write_json(path: Path, value: Any) -> None:
@@ -76,6 +185,7 @@ class BufferDir:
         self.ledger_path = self.root / "ledger.json"
         self.stop_path = self.root / "stop.json"
         self.quarantine_dir = self.root / "quarantine"
+        self._warned: set[str] = set()
 
     def actor_dir(self, actor_id: int) -> Path:
         """The folder actor ``actor_id`` writes its episodes to."""
@@ -98,32 +208,68 @@ class BufferDir:
             return None
         try:
             run_id = _read_json(self.run_path)["run_id"]
-            config = yaml.safe_load(self.config_path.read_text(encoding="utf-8"))
-        except (OSError, ValueError, KeyError, yaml.YAMLError) as err:
+            text = read_regular_bytes(self.config_path, limit=JSON_LIMIT, no_follow=True)
+            config = yaml.safe_load(text.decode("utf-8"))
+        except (BufferError, OSError, ValueError, KeyError, TypeError, yaml.YAMLError) as err:
             msg = f"expected a readable run.json and config.yaml, got {err}"
             raise BufferError(msg, where=self.root) from err
         return config, str(run_id)
 
     def run_id(self) -> str | None:
-        """The run id in run.json, or None before a learner has published one."""
-        return str(_read_json(self.run_path)["run_id"]) if self.run_path.is_file() else None
+        """The run id in run.json, or None before a learner has published one.
 
-    def request_stop(self, reason: str) -> None:
-        """Tell every actor that the run is over (they exit at their next episode start)."""
-        _write_json(self.stop_path, {"reason": reason, "time": time.time()})
+        Raises:
+            BufferError: run.json exists but is not a regular JSON file with a ``run_id``.
+        """
+        if not os.path.lexists(self.run_path):
+            return None
+        try:
+            data = _read_json(self.run_path)
+            return str(data["run_id"])
+        except FileNotFoundError:
+            return None
+        except (KeyError, TypeError) as err:
+            msg = f"expected {{'run_id': str}}, got {err!r}"
+            raise BufferError(msg, where=self.run_path, field="run_id") from err
+
+    def request_stop(self, reason: str, policy_version: int | None = None) -> None:
+        """Tell every actor that the run is over (they exit at their next episode start).
+
+        ``policy_version`` is the last version this run published: a stop.json is in force only
+        while no newer weights exist, so a ``--resume`` to more steps (which publishes a newer
+        version first) is never stopped by the previous finish's stop.json.
+        """
+        _write_json(self.stop_path, {"reason": reason, "time": time.time(),
+                                     "policy_version": policy_version})
 
     def clear_stop(self) -> None:
         """Withdraw stop.json (a resumed run with a larger max_steps)."""
         self.stop_path.unlink(missing_ok=True)
 
     def stop_requested(self) -> bool:
-        """True once the learner has written stop.json."""
-        return self.stop_path.is_file()
+        """True while a stop.json is in force (see :meth:`request_stop`).
+
+        A stale one (older than the latest weights) or a corrupt one is ignored with a warning:
+        an actor that exits on it would leave a resumed learner waiting forever.
+        """
+        try:
+            data = _read_json(self.stop_path)
+        except FileNotFoundError:
+            return False
+        except BufferError as err:
+            log.warning("%s; ignoring it", err)
+            return False
+        stopped_at = data.get("policy_version") if isinstance(data, dict) else None
+        if stopped_at is None:  # an older learner: no generation, always in force
+            return True
+        latest = self.latest_policy_version()
+        return latest is None or int(stopped_at) >= latest
 
     # ----------------------------------------------------------------- policy
     def publish_policy(self, policy: Policy, *, keep: int = 3) -> None:
         """Write weights version ``policy.version``, point latest.json at it, prune old ones."""
         name = f"actor_{policy.version:08d}.safetensors"
+        _require_real_dir(self.policy_dir)
         meta = {"format": POLICY_FORMAT, "version": str(POLICY_VERSION),
                 "policy": json.dumps({**policy.meta, "version": policy.version})}
         tensors = {k: v.detach().to("cpu").contiguous() for k, v in policy.tensors.items()}
@@ -134,15 +280,22 @@ class BufferDir:
             path.unlink(missing_ok=True)
 
     def latest_policy_version(self) -> int | None:
-        """The version latest.json names, or None before the first publication."""
+        """The version latest.json names, or None before the first publication.
+
+        A corrupt latest.json is reported and recovered from what is on disk: the newest
+        complete weights file in ``policy/`` (the learner rewrites the pointer at its next
+        publication).
+        """
         pointer = self.policy_dir / "latest.json"
         try:
             return int(_read_json(pointer)["version"])
         except FileNotFoundError:
             return None
-        except (ValueError, KeyError, TypeError) as err:
-            msg = f"expected {{'version': int}}, got {err}"
-            raise BufferError(msg, where=pointer) from err
+        except (BufferError, ValueError, KeyError, TypeError) as err:
+            files = sorted(self._policy_files())
+            log.warning("%s: expected {'version': int}, got %s; using the newest weights on "
+                        "disk (%s)", pointer, err, files[-1][1].name if files else "none")
+            return files[-1][0] if files else None
 
     def load_policy(self, retries: int = 5) -> Policy | None:
         """The newest published weights, or None before the first publication.
@@ -163,10 +316,13 @@ class BufferDir:
         raise BufferError(msg, where=self.policy_dir)
 
     def _policy_files(self) -> list[tuple[int, Path]]:
+        if not is_real_dir(self.policy_dir):
+            return []
         found = []
-        for path in self.policy_dir.glob("actor_*.safetensors"):
-            if not is_temporary(path) and path.stem[6:].isdigit():
-                found.append((int(path.stem[6:]), path))
+        for path in self.policy_dir.iterdir():
+            match = _POLICY_RE.fullmatch(path.name)
+            if match and is_regular(path):
+                found.append((int(match.group(1)), path))
         return found
 
     # ----------------------------------------------------------------- episodes (learner side)
@@ -174,9 +330,13 @@ class BufferDir:
         """Ids of every ``actor_<K>`` folder, sorted."""
         ids = []
         for path in self.root.glob("actor_*"):
-            match = _ACTOR_RE.match(path.name)
-            if match and path.is_dir():
+            match = _ACTOR_RE.fullmatch(path.name)
+            if match and is_real_dir(path):  # a symlinked folder could lead out of the buffer
                 ids.append(int(match.group(1)))
+            elif match and path.name not in self._warned:
+                self._warned.add(path.name)
+                log.warning("%s: expected an actor folder, got %s; ignoring it", path,
+                            kind_of(path))
         return sorted(ids)
 
     def pending(self, actor_id: int) -> list[tuple[int, Path]]:
@@ -189,28 +349,44 @@ class BufferDir:
 
     @staticmethod
     def _episodes_in(folder: Path) -> list[tuple[int, Path]]:
-        if not folder.is_dir():
+        """Every entry named like an episode, whatever its type (the reader checks the type)."""
+        if not is_real_dir(folder):
             return []
         found = []
         for path in folder.iterdir():
-            match = _EPISODE_RE.match(path.name)
+            match = _EPISODE_RE.fullmatch(path.name)
             if match:
                 found.append((int(match.group(1)), path))
         return sorted(found)
 
     def mark_ingested(self, path: Path) -> None:
         """Move a consumed episode aside until a checkpoint holds it (rename: atomic, no copy)."""
-        target = path.parent / "ingested" / path.name
-        target.parent.mkdir(exist_ok=True)
-        path.replace(target)
+        folder = path.parent / "ingested"
+        if os.path.lexists(folder) and not is_real_dir(folder):  # never move through a link
+            self.quarantine(folder, f"expected a directory, got {kind_of(folder)}")
+        folder.mkdir(exist_ok=True)
+        path.replace(folder / path.name)
 
     def quarantine(self, path: Path, reason: str) -> Path:
-        """Move a rejected file to quarantine/ with a ``.reason.json`` beside it."""
+        """Move a rejected entry to quarantine/ with a ``.reason.json`` beside it.
+
+        A rename never opens the entry: a FIFO or a symlink moves as itself (a symlink's target
+        stays where it is). An earlier entry of the same name is kept (the new one gets a
+        ``.<n>`` suffix). A reason that cannot be written (disk full) is only logged.
+        """
+        _require_real_dir(self.quarantine_dir)
         self.quarantine_dir.mkdir(parents=True, exist_ok=True)
         target = self.quarantine_dir / f"{path.parent.name}__{path.name}"
+        count = 0
+        while os.path.lexists(target) or os.path.lexists(f"{target}.reason.json"):
+            count += 1
+            target = self.quarantine_dir / f"{path.parent.name}__{path.name}.{count}"
         path.replace(target)
-        _write_json(target.with_name(target.name + ".reason.json"),
-                    {"source": str(path), "reason": reason, "time": time.time()})
+        try:
+            _write_json(target.with_name(target.name + ".reason.json"),
+                        {"source": str(path), "reason": reason, "time": time.time()})
+        except OSError as err:
+            log.warning("%s: could not write its reason (%s)", target, err.strerror)
         log.warning("quarantined %s: %s", path, reason)
         return target
 
@@ -219,10 +395,17 @@ class BufferDir:
         _write_json(self.ledger_path, {str(k): v for k, v in sorted(ledger.items())})
 
     def read_ledger(self) -> dict[int, int]:
-        """What :meth:`write_ledger` last published (empty before that)."""
-        if not self.ledger_path.is_file():
+        """What :meth:`write_ledger` last published (empty before that, or if it is corrupt).
+
+        Only actors read it (to continue past it); the learner's ledger lives in its checkpoint.
+        """
+        data = _read_json_or(self.ledger_path, {}, "continuing from the episodes on disk")
+        try:
+            return {int(k): int(v) for k, v in data.items()}
+        except (AttributeError, TypeError, ValueError) as err:
+            log.warning("%s: expected {actor: seq}, got %s; continuing from the episodes on disk",
+                        self.ledger_path, err)
             return {}
-        return {int(k): int(v) for k, v in _read_json(self.ledger_path).items()}
 
     # ----------------------------------------------------------------- actor side
     def next_seq(self, actor_id: int) -> int:
@@ -234,18 +417,31 @@ class BufferDir:
         """
         folder = self.actor_dir(actor_id)
         candidates = [0, self.read_ledger().get(actor_id, -1) + 1]
-        state = folder / "state.json"
-        if state.is_file():
-            candidates.append(int(_read_json(state)["next_seq"]))
+        state = self._actor_state(actor_id)
+        try:
+            candidates.append(int(state.get("next_seq", 0)))
+        except (TypeError, ValueError):
+            log.warning("%s: expected an integer next_seq, got %r; continuing from the episodes "
+                        "on disk", folder / "state.json", state.get("next_seq"))
         on_disk = self.pending(actor_id) + self.ingested(actor_id)
         candidates.extend(seq + 1 for seq, _ in on_disk)
         prefix = f"{folder.name}__episode_"
-        if self.quarantine_dir.is_dir():
+        if is_real_dir(self.quarantine_dir):
             for path in self.quarantine_dir.glob(prefix + "*.safetensors"):
-                match = _EPISODE_RE.match(path.name[len(folder.name) + 2:])
+                match = _EPISODE_RE.fullmatch(path.name[len(folder.name) + 2:])
                 if match:
                     candidates.append(int(match.group(1)) + 1)
         return max(candidates)
+
+    def _actor_state(self, actor_id: int) -> dict[str, Any]:
+        """The actor's state.json, or {} (with a warning naming it) if missing or corrupt."""
+        path = self.actor_dir(actor_id) / "state.json"
+        data = _read_json_or(path, {}, "continuing from the episodes on disk")
+        if not isinstance(data, dict):
+            log.warning("%s: expected a JSON object, got %s; continuing from the episodes on "
+                        "disk", path, type(data).__name__)
+            return {}
+        return data
 
     def save_actor_state(self, actor_id: int, next_seq: int, policy_version: int = -1,
                          round_steps: int = 0) -> None:
@@ -260,33 +456,60 @@ class BufferDir:
 
     def actor_round(self, actor_id: int) -> tuple[int, int]:
         """(policy_version, round_steps) from the actor's state file; (-1, 0) without one."""
-        state = self.actor_dir(actor_id) / "state.json"
-        if not state.is_file():
+        data = self._actor_state(actor_id)
+        try:
+            return int(data.get("policy_version", -1)), int(data.get("round_steps", 0))
+        except (TypeError, ValueError):
+            log.warning("%s: expected integer policy_version and round_steps, got %r; starting "
+                        "the round afresh", self.actor_dir(actor_id) / "state.json", data)
             return -1, 0
-        data = _read_json(state)
-        return int(data.get("policy_version", -1)), int(data.get("round_steps", 0))
+
+    def prepare_actor_dir(self, actor_id: int) -> Path:
+        """Create the actor's folder; refuse one that is a symlink or not a directory.
+
+        Raises:
+            BufferError: ``actor_<K>`` exists and is not a real directory (writing through a
+                symlink would put files outside the buffer directory).
+        """
+        folder = self.actor_dir(actor_id)
+        _require_real_dir(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        return folder
 
     def clean_temporaries(self, actor_id: int) -> None:
         """Remove the ``.tmp-*`` leftovers of a killed previous incarnation of this actor."""
         folder = self.actor_dir(actor_id)
-        if folder.is_dir():
+        if is_real_dir(folder):
             for path in folder.iterdir():
-                if is_temporary(path):
-                    path.unlink(missing_ok=True)
+                if is_temporary(path) and not is_real_dir(path):
+                    path.unlink(missing_ok=True)  # unlink removes a link, never its target
+
+
+def _require_real_dir(path: Path) -> None:
+    if os.path.lexists(path) and not is_real_dir(path):
+        msg = f"expected a directory (not a symlink), got {kind_of(path)}"
+        raise BufferError(msg, where=path)
 
 
 def _read_policy(path: Path) -> Policy:
     try:
-        with safe_open(str(path), framework="pt") as handle:
-            header = handle.metadata() or {}
-            tensors = {name: handle.get_tensor(name) for name in handle.keys()}  # noqa: SIM118
+        data = read_regular_bytes(path, limit=POLICY_LIMIT, no_follow=True)
+        tensors = safetensors.torch.load(data)
+        length = int.from_bytes(data[:8], "little")
+        header = json.loads(data[8:8 + length]).get("__metadata__") or {}
     except FileNotFoundError:
         raise
+    except NotRegularFileError as err:
+        raise BufferError(str(err).removeprefix(f"{path}: "), where=path) from err
     except Exception as err:  # safetensors' own error type for a bad header or size
         msg = f"expected a complete safetensors file, got {err}"
         raise BufferError(msg, where=path) from err
     if header.get("format") != POLICY_FORMAT or header.get("version") != str(POLICY_VERSION):
         msg = f"expected {POLICY_FORMAT} v{POLICY_VERSION}, got {header!r}"
         raise BufferError(msg, where=path, field="format")
-    meta = json.loads(header["policy"])
+    try:
+        meta = json.loads(header["policy"])
+    except (KeyError, TypeError, json.JSONDecodeError) as err:
+        msg = f"expected JSON metadata under 'policy', got {err}"
+        raise BufferError(msg, where=path, field="policy") from err
     return Policy(version=int(meta.pop("version")), tensors=tensors, meta=meta)

@@ -18,24 +18,29 @@ from __future__ import annotations
 
 import json
 import logging
+import os
+import re
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import safetensors
 import safetensors.numpy
 import safetensors.torch
 import torch
 
 from ros_jackal_ext.atomic import TMP_PREFIX, fsync_path, is_temporary
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.files import read_regular_bytes
 from ros_jackal_ext.rl_algos import serialize
 from ros_jackal_ext.rl_algos.replay import ReplayBuffer
 from ros_jackal_ext.rl_algos.td3 import TD3
 
-__all__ = ["CHECKPOINT_VERSION", "Checkpoint", "latest_checkpoint", "load_checkpoint",
-           "load_init_weights", "numpy_rng_state", "restore_numpy_rng", "save_checkpoint"]
+__all__ = ["CHECKPOINT_VERSION", "Checkpoint", "clean_temporaries", "latest_checkpoint",
+           "load_checkpoint", "load_init_weights", "numpy_rng_state", "restore_numpy_rng",
+           "run_id_for_resume", "save_checkpoint"]
 
 log = logging.getLogger(__name__)
 
@@ -79,14 +84,21 @@ def save_checkpoint(logdir: str | Path, td3: TD3, replay: ReplayBuffer, state: d
     tmp = root / f"{TMP_PREFIX}{final.name}"
     shutil.rmtree(tmp, ignore_errors=True)
     tmp.mkdir()
-    tensors, td3_meta = td3.state_tensors()
-    tensors["torch_rng"] = torch.get_rng_state()
-    safetensors.torch.save_file(tensors, str(tmp / "model.safetensors"))
-    safetensors.numpy.save_file(replay.state(), str(tmp / "replay.safetensors"))
-    meta = {"checkpoint_version": CHECKPOINT_VERSION, "td3": td3_meta, "learner": state}
-    (tmp / "state.json").write_text(json.dumps(meta, indent=1) + "\n", encoding="utf-8")
-    for path in tmp.iterdir():
-        fsync_path(path)
+    try:
+        tensors, td3_meta = td3.state_tensors()
+        tensors["torch_rng"] = torch.get_rng_state()
+        safetensors.torch.save_file(tensors, str(tmp / "model.safetensors"))
+        safetensors.numpy.save_file(replay.state(), str(tmp / "replay.safetensors"))
+        meta = {"checkpoint_version": CHECKPOINT_VERSION, "td3": td3_meta, "learner": state}
+        (tmp / "state.json").write_text(json.dumps(meta, indent=1) + "\n", encoding="utf-8")
+        for path in tmp.iterdir():
+            fsync_path(path)
+    except BaseException as err:  # disk full, a signal: free the space, keep the last checkpoint
+        shutil.rmtree(tmp, ignore_errors=True)
+        code = re.search(r"\(os error (\d+)\)", str(err))
+        if isinstance(err, safetensors.SafetensorError) and code:  # Rust's io::Error as text
+            raise OSError(int(code.group(1)), os.strerror(int(code.group(1))), str(tmp)) from err
+        raise
     if final.exists():  # same step saved twice (a stop right after a periodic save)
         shutil.rmtree(final)
     tmp.rename(final)
@@ -98,9 +110,58 @@ def save_checkpoint(logdir: str | Path, td3: TD3, replay: ReplayBuffer, state: d
 
 
 def latest_checkpoint(logdir: str | Path) -> Path | None:
-    """The newest complete checkpoint under ``logdir``, or None."""
-    found = _complete(checkpoints_dir(logdir))
-    return found[-1] if found else None
+    """The newest complete checkpoint under ``logdir`` whose state.json reads, or None.
+
+    A checkpoint with a corrupt state.json is reported and skipped (the one before it is
+    complete: they are written under a temporary name and renamed).
+    """
+    for path in reversed(_complete(checkpoints_dir(logdir))):
+        try:
+            _read_meta(path)
+        except ConfigError as err:
+            log.warning("skipping checkpoint %s: %s", path, err)
+            continue
+        return path
+    return None
+
+
+def clean_temporaries(logdir: str | Path) -> list[Path]:
+    """Delete ``.tmp-ckpt_*`` folders a killed learner left behind (they may hold gigabytes).
+
+    Only the learner of this logdir writes them, so at its start every one is stale. Returns
+    what was removed.
+    """
+    root = checkpoints_dir(logdir)
+    if not root.is_dir() or root.is_symlink():
+        return []
+    stale = [p for p in root.iterdir() if p.name.startswith(f"{TMP_PREFIX}ckpt_")
+             and p.is_dir() and not p.is_symlink()]
+    for path in stale:
+        log.warning("removing %s: an unfinished checkpoint of an earlier learner", path)
+        shutil.rmtree(path, ignore_errors=True)
+    return stale
+
+
+def run_id_for_resume(buffer: Any, logdir: str | Path) -> str | None:
+    """The run id to resume: run.json's, or the latest checkpoint's if run.json is corrupt.
+
+    Also removes stale temporary checkpoints (``--resume`` is the learner's start).
+
+    Raises:
+        BufferError: run.json is corrupt and no readable checkpoint says which run this was.
+    """
+    from ros_jackal_ext.errors import BufferError
+
+    clean_temporaries(logdir)
+    try:
+        run_id: str | None = buffer.run_id()
+    except BufferError as err:
+        path = latest_checkpoint(logdir)
+        if path is None:
+            raise
+        run_id = str(_read_meta(path)["learner"]["run_id"])
+        log.warning("%s; resuming run %s from %s (run.json is rewritten)", err, run_id, path)
+    return run_id
 
 
 def load_checkpoint(path: str | Path, td3: TD3) -> Checkpoint:
@@ -153,13 +214,16 @@ def load_init_weights(path: str | Path, td3: TD3) -> str:
 def _read_meta(folder: Path) -> dict[str, Any]:
     state = folder / "state.json"
     try:
-        meta: dict[str, Any] = json.loads(state.read_text(encoding="utf-8"))
+        meta: dict[str, Any] = json.loads(read_regular_bytes(state).decode("utf-8"))
     except FileNotFoundError as err:
         msg = "expected a checkpoint directory with state.json"
         raise ConfigError(msg, where=folder) from err
-    except json.JSONDecodeError as err:
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
         msg = f"expected JSON, got {err}"
         raise ConfigError(msg, where=state) from err
+    if not isinstance(meta, dict) or not isinstance(meta.get("learner"), dict):
+        msg = f"expected a JSON object with 'learner', got {type(meta).__name__}"
+        raise ConfigError(msg, where=state)
     if meta.get("checkpoint_version") != CHECKPOINT_VERSION:
         msg = f"expected {CHECKPOINT_VERSION}, got {meta.get('checkpoint_version')!r}"
         raise ConfigError(msg, where=state, field="checkpoint_version")

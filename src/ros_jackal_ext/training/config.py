@@ -79,6 +79,9 @@ class ActorsSection:
     """Intra-op threads of each actor's policy forward pass."""
     poll_interval_s: float = spec(0.1, low=0.0)
     """Seconds between checks while waiting for the config or for free pending slots."""
+    disk_full_timeout_s: float = spec(600.0, low=0.0)
+    """Seconds an actor keeps retrying (every 5 s, with a warning) to write on a full disk
+    before it exits with a one-line error; its finished episode is kept in memory meanwhile."""
     lockstep: bool = spec(False)
     """Collect in rounds: each policy version tells every actor how many steps to collect with
     it (the round's steps / num_actors), and the learner waits for all num_actors actors and

@@ -19,18 +19,20 @@ field so that a bad file becomes a :class:`BufferError` naming the file, never a
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import safetensors.numpy
-from safetensors import safe_open
 
 from ros_jackal_ext.atomic import atomic_write_bytes
 from ros_jackal_ext.errors import BufferError
+from ros_jackal_ext.files import NotRegularFileError, open_regular
 
 __all__ = ["EPISODE_FORMAT", "EPISODE_VERSION", "INFO_KEYS", "Episode", "EpisodeSpec",
            "read_episode", "write_episode"]
@@ -49,6 +51,9 @@ class EpisodeSpec:
     stack: int
     obs_dim: int
     action_dim: int = 2
+    max_steps: int | None = None
+    """Longest episode accepted (the learner passes its replay capacity less one); a file that
+    declares more is quarantined before its data is read."""
 
 
 @dataclass(frozen=True)
@@ -96,25 +101,41 @@ def write_episode(path: str | Path, episode: Episode) -> None:
 def read_episode(path: str | Path, spec: EpisodeSpec) -> Episode:
     """Load and validate one episode file.
 
+    The file is opened without following a symlink and without blocking (a FIFO is refused, not
+    waited on), and the sizes its header declares are checked against ``spec`` and against the
+    file's real size *before* any tensor data is read: a sparse file that declares a huge
+    episode costs a few hundred bytes of reading, not gigabytes of memory.
+
     Raises:
-        BufferError: the file is truncated, corrupt, of a foreign format/version/run, or has a
-            tensor of the wrong name, dtype or shape, or non-finite or out-of-range values.
+        BufferError: the file is not a regular file, is truncated, corrupt, of a foreign
+            format/version/run, declares more steps than ``spec.max_steps``, or has a tensor of
+            the wrong name, dtype or shape, or non-finite or out-of-range values.
     """
     file = Path(path)
     try:
-        with safe_open(str(file), framework="np") as handle:
-            header = handle.metadata() or {}
-            _check_header(header, file)
-            names = set(handle.keys())
-            if names != {"observations", "actions", "rewards"}:
-                _fail(file, "tensors", "observations, actions, rewards", sorted(names))
-            arrays = {name: handle.get_tensor(name) for name in names}
-    except BufferError:
-        raise
-    except Exception as err:  # safetensors raises its own error type for a bad header or size
-        msg = f"expected a complete safetensors file, got {err}"
+        fd = open_regular(file, no_follow=True)
+    except NotRegularFileError as err:
+        raise BufferError(str(err).removeprefix(f"{file}: "), where=file) from err
+    except OSError as err:
+        msg = f"expected a readable file, got {err.strerror or err}"
         raise BufferError(msg, where=file) from err
-    meta = _parse_meta(header["episode"], file)
+    with os.fdopen(fd, "rb") as handle:
+        size = os.fstat(fd).st_size
+        header, data_start = _read_header(handle, size, file)
+        metadata = header.pop("__metadata__", None)
+        if not isinstance(metadata, dict) or not all(
+                isinstance(v, str) for v in metadata.values()):
+            _fail(file, "__metadata__", "a mapping of strings", repr(metadata)[:80])
+        _check_header(metadata, file)
+        if set(header) != {"observations", "actions", "rewards"}:
+            _fail(file, "tensors", "observations, actions, rewards", sorted(header))
+        layout = _check_layout(header, spec, size - data_start, file)
+        data = handle.read(size - data_start)  # bounded: the layout matched the file's size
+    if len(data) != size - data_start:
+        _fail(file, "data", f"{size - data_start} bytes", f"{len(data)} (the file shrank)")
+    arrays = {name: np.frombuffer(data, dtype="<f4", count=int(np.prod(shape)), offset=begin)
+              .reshape(shape).copy() for name, (shape, begin) in layout.items()}
+    meta = _parse_meta(metadata["episode"], file)
     _check_arrays(arrays, spec, file)
     if meta["run_id"] != spec.run_id:
         _fail(file, "run_id", repr(spec.run_id), repr(meta["run_id"]))
@@ -123,6 +144,77 @@ def read_episode(path: str | Path, spec: EpisodeSpec) -> Episode:
                    truncated=meta["truncated"], actor_id=meta["actor_id"], seq=meta["seq"],
                    run_id=meta["run_id"], world=meta["world"],
                    policy_version=meta["policy_version"], seed=meta["seed"], info=meta["info"])
+
+
+MAX_HEADER_BYTES = 1 << 20
+"""An episode's JSON header is a few hundred bytes; refuse to read more than 1 MiB of it."""
+
+
+def _read_header(handle: Any, size: int, file: Path) -> tuple[dict[str, Any], int]:
+    """The safetensors JSON header (checked to fit in the file) and where the data starts."""
+    prefix = handle.read(8)
+    if len(prefix) < 8:
+        msg = f"expected a complete safetensors file, got {size} bytes"
+        raise BufferError(msg, where=file)
+    length = int.from_bytes(prefix, "little")
+    if length > min(MAX_HEADER_BYTES, size - 8):
+        msg = (f"expected a complete safetensors file, got a header of {length} bytes in a file "
+               f"of {size}")
+        raise BufferError(msg, where=file)
+    try:
+        header = json.loads(handle.read(length))
+    except (UnicodeDecodeError, json.JSONDecodeError) as err:
+        msg = f"expected a complete safetensors file, got a header that is not JSON ({err})"
+        raise BufferError(msg, where=file) from err
+    if not isinstance(header, dict):
+        msg = f"expected a complete safetensors file, got a {type(header).__name__} header"
+        raise BufferError(msg, where=file)
+    return header, 8 + length
+
+
+def _check_layout(header: dict[str, Any], spec: EpisodeSpec, data_size: int, file: Path
+                  ) -> dict[str, tuple[tuple[int, ...], int]]:
+    """Check dtypes, shapes and offsets as declared, before any data is read.
+
+    Returns name -> (shape, byte offset in the data section).
+    """
+    layout: dict[str, tuple[tuple[int, ...], int]] = {}
+    for name, entry in header.items():
+        if not isinstance(entry, dict):
+            _fail(file, name, "a tensor entry", repr(entry)[:80])
+        if entry.get("dtype") != "F32":
+            _fail(file, name, "dtype float32", repr(entry.get("dtype")))
+        shape, offsets = entry.get("shape"), entry.get("data_offsets")
+        if not (isinstance(shape, list) and all(type(d) is int and d >= 0 for d in shape)):
+            _fail(file, name, "a shape of non-negative integers", repr(shape)[:80])
+        if not (isinstance(offsets, list) and len(offsets) == 2
+                and all(type(o) is int for o in offsets)
+                and 0 <= offsets[0] <= offsets[1] <= data_size):
+            msg = f"expected a complete safetensors file, got {name} at {offsets!r}"
+            raise BufferError(msg, where=file)
+        if offsets[1] - offsets[0] != 4 * math.prod(shape):
+            msg = (f"expected a complete safetensors file, got {offsets[1] - offsets[0]} bytes "
+                   f"for {name} of shape {shape}")
+            raise BufferError(msg, where=file)
+        layout[name] = (tuple(shape), offsets[0])
+    actions = layout["actions"][0]
+    steps = actions[0] if len(actions) == 2 else -1
+    if spec.max_steps is not None and steps > spec.max_steps:
+        _fail(file, "actions", f"at most {spec.max_steps} steps (the replay buffer's capacity "
+              "less one)", f"{steps} declared")
+    shapes = {"observations": (steps + 1, spec.stack, spec.obs_dim),
+              "actions": (steps, spec.action_dim), "rewards": (steps,)}
+    if steps < 1:
+        _fail(file, "actions", f"shape [T >= 1, {spec.action_dim}]", list(actions))
+    for name, expected in shapes.items():
+        if layout[name][0] != expected:
+            _fail(file, name, f"shape {list(expected)}", list(layout[name][0]))
+    spans = sorted((begin, begin + 4 * math.prod(shape)) for shape, begin in layout.values())
+    if spans[0][0] != 0 or spans[-1][1] != data_size or any(
+            a[1] != b[0] for a, b in itertools.pairwise(spans)):
+        msg = f"expected a complete safetensors file, got tensors at {spans} in {data_size} bytes"
+        raise BufferError(msg, where=file)
+    return layout
 
 
 def _fail(file: Path, name: str, expected: str, got: Any) -> None:

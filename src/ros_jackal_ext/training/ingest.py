@@ -2,10 +2,12 @@
 
 The ledger maps each actor id to the highest sequence number consumed. Actors number their
 episodes 0, 1, 2, ... and publish them in order, so one integer per actor says what was seen.
-A consumed file is not deleted at once: it moves to ``actor_<K>/ingested/`` and is deleted only
-after a checkpoint that contains its transitions (:meth:`Ingestor.commit`). After a crash,
-:meth:`Ingestor.recover` puts the files consumed after the last checkpoint back in line and drops
-the ones the checkpoint already holds, so a resumed learner neither loses nor double counts.
+A quarantined file does not count as consumed: the ledger only ever moves to the number of an
+episode that was read and accepted, so no stray or corrupt file can make a genuine one look
+consumed. A consumed file is not deleted at once: it moves to ``actor_<K>/ingested/`` and is
+deleted only after a checkpoint that contains its transitions (:meth:`Ingestor.commit`). After a
+crash, :meth:`Ingestor.recover` puts the files consumed after the last checkpoint back in line and
+drops the ones the checkpoint already holds, so a resumed learner neither loses nor double counts.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import logging
 from pathlib import Path
 
 from ros_jackal_ext.errors import BufferError
-from ros_jackal_ext.training.buffer_dir import BufferDir
+from ros_jackal_ext.training.buffer_dir import BufferDir, is_regular, kind_of
 from ros_jackal_ext.training.episode_file import Episode, EpisodeSpec, read_episode
 
 __all__ = ["Ingestor"]
@@ -83,18 +85,24 @@ class Ingestor:
         high = self.ledger.get(actor, -1)
         if seq <= high:
             log.warning("dropping %s: sequence number %d already consumed", path, seq)
-            path.unlink(missing_ok=True)
+            path.unlink(missing_ok=True)  # unlink never opens: safe on a FIFO or a link
             return None
         try:
+            if not is_regular(path):  # FIFO, symlink, device, folder: never opened
+                msg = f"expected a regular file, got {kind_of(path)}"
+                raise BufferError(msg, where=path)
             episode = read_episode(path, self.spec)
             if (episode.actor_id, episode.seq) != (actor, seq):
                 msg = f"expected actor {actor} seq {seq} (from the path), got " \
                       f"actor {episode.actor_id} seq {episode.seq}"
                 raise BufferError(msg, where=path, field="episode")
+        except FileNotFoundError:  # gone between listing and reading (another learner?)
+            return None
         except BufferError as err:
+            # The ledger does not move: a stray file far ahead of the actor must not make the
+            # genuine episodes below its number look consumed (they would be deleted).
             self.buffer.quarantine(path, str(err))
             self.quarantined += 1
-            self.ledger[actor] = seq
             return None
         self.ledger[actor] = seq
         self.buffer.mark_ingested(path)

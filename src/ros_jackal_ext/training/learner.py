@@ -49,6 +49,8 @@ LOSS_EVERY = 32
 """Compute the logged losses on every 32nd update only (grad norms and .item() cost time)."""
 WAITING_LOG_S = 30.0
 """Seconds between the lockstep learner's "waiting for actors" log lines."""
+SUCCESS_THRESHOLDS = (0.5, 0.8, 0.9, 0.95)
+"""Success levels whose first crossing progress.json records (a full stats window only)."""
 
 
 def policy_path(logdir: str | Path) -> Path:
@@ -89,8 +91,12 @@ class Learner:
         self.rng = np.random.default_rng([td3_cfg.seed, 1])  # replay sampling
         self.env_steps = self.iteration = self.policy_version = 0
         self.wall_s = 0.0
+        self._started = time.monotonic()
+        self.thresholds: dict[str, dict[str, float] | None] = {
+            str(level): None for level in SUCCESS_THRESHOLDS}
         ledger: dict[int, int] = {}
-        existing = self.buffer.run_id()
+        existing = ckpt.run_id_for_resume(self.buffer, self.logdir) if resume else \
+            self.buffer.run_id()
         if resume:
             if existing is None:
                 msg = ("expected a buffer directory of an earlier run (run.json), "
@@ -107,7 +113,8 @@ class Learner:
             if init_from is not None:
                 log.info("init-from: %s", ckpt.load_init_weights(init_from, self.td3))
         self.ingestor = Ingestor(self.buffer, EpisodeSpec(self.run_id, td3_cfg.stack_frame,
-                                                          td3_cfg.obs_dim, td3_cfg.action_dim),
+                                                          td3_cfg.obs_dim, td3_cfg.action_dim,
+                                                          max_steps=td3_cfg.buffer_size - 1),
                                  ledger)
         self.logger: TrainLogger | None = None
         self._progress_written = 0.0
@@ -132,6 +139,7 @@ class Learner:
         self.policy_version = max(int(state["policy_version"]),
                                   self.buffer.latest_policy_version() or 0)
         self.wall_s = float(state["wall_s"])
+        self.thresholds.update(state.get("thresholds", {}))
         self.stats.load_state(state["stats"])
         self.rng = ckpt.restore_numpy_rng(state["rng"])
         log.info("resumed from %s at %d env steps", path, self.env_steps)
@@ -148,7 +156,7 @@ class Learner:
         if self.env_steps == 0:
             self.logger.log_config(self.config.to_dict())
         self._publish()
-        started = time.monotonic() - self.wall_s
+        started = self._started = time.monotonic() - self.wall_s  # wall_s adds up resumed parts
         finished = False
         try:
             while self.env_steps < cfg.max_steps:
@@ -175,7 +183,8 @@ class Learner:
                 self._checkpoint()
             self._save_policy()
             if finished:
-                self.buffer.request_stop(f"reached {self.env_steps} env steps")
+                self.buffer.request_stop(f"reached {self.env_steps} env steps",
+                                         self.policy_version)
             self._write_progress(force=True, phase="finished" if finished else "stopped")
             self.logger.close()
 
@@ -252,6 +261,24 @@ class Learner:
                                 episode.terminated, episode.truncated)
         self.env_steps += episode.length
         self.stats.add(episode.world, episode.info)
+        self._record_thresholds()
+
+    def _record_thresholds(self) -> None:
+        """Note the env steps and wall time at which the success window first reaches a level.
+
+        Only a full window counts (``training.stats_window`` episodes), so a lucky first handful
+        of episodes cannot claim a level; wall time leaves out the gaps between resumed parts.
+        """
+        if self.stats.episodes < self.config.training.stats_window:
+            return
+        success = self.stats.mean("success")
+        for level in SUCCESS_THRESHOLDS:
+            key = str(level)
+            if self.thresholds[key] is None and success >= level:
+                self.thresholds[key] = {"env_steps": self.env_steps,
+                                        "wall_s": round(time.monotonic() - self._started, 1)}
+                log.info("success window reached %.0f %% at %d env steps, %.1f min", level * 100,
+                         self.env_steps, (time.monotonic() - self._started) / 60)
 
     def _update(self, updates: int) -> dict[str, float]:
         """``updates`` TD3 updates; returns the mean of the sampled loss scalars."""
@@ -300,6 +327,7 @@ class Learner:
         state = {"run_id": self.run_id, "env_steps": self.env_steps, "iteration": self.iteration,
                  "episodes": self.stats.episodes, "policy_version": self.policy_version,
                  "updates": self.td3.num_updates, "wall_s": self.wall_s,
+                 "thresholds": self.thresholds,
                  "ledger": {str(k): v for k, v in self.ingestor.ledger.items()},
                  "stats": self.stats.state(), "rng": ckpt.numpy_rng_state(self.rng)}
         ckpt.save_checkpoint(self.logdir, self.td3, self.replay, state,
@@ -317,7 +345,9 @@ class Learner:
                     "updates": self.td3.num_updates, "iteration": self.iteration,
                     "success": self.stats.mean("success"),
                     "collision": self.stats.mean("collision"),
-                    "quarantined": self.ingestor.quarantined, "time": time.time()}
+                    "quarantined": self.ingestor.quarantined, "time": time.time(),
+                    "wall_s": round(time.monotonic() - self._started, 1),
+                    "thresholds": self.thresholds}
         atomic_write_text(progress_path(self.logdir), json.dumps(progress) + "\n")
 
 
