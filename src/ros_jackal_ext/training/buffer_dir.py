@@ -21,6 +21,7 @@ ever unpickled: weights and episodes are safetensors, everything else JSON or YA
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import json
 import logging
@@ -28,7 +29,7 @@ import os
 import re
 import stat
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
@@ -41,7 +42,8 @@ from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text, is_temp
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.files import NotRegularFileError, file_kind, read_regular_bytes
 
-__all__ = ["POLICY_FORMAT", "BufferDir", "Policy", "retry_when_disk_full", "storage_error"]
+__all__ = ["POLICY_FORMAT", "BufferDir", "Policy", "retry_when_disk_full", "storage_error",
+           "storage_errors"]
 
 log = logging.getLogger(__name__)
 
@@ -117,6 +119,18 @@ def storage_error(err: OSError, where: str | Path) -> BufferError | None:
                "choose another directory, then continue with --resume")
         return BufferError(msg, where=where)
     return None
+
+
+@contextlib.contextmanager
+def storage_errors(where: str | Path) -> Iterator[None]:
+    """Turn a full or read-only file system inside the block into its one-line BufferError."""
+    try:
+        yield
+    except OSError as err:
+        error = storage_error(err, err.filename or where)
+        if error is None:
+            raise
+        raise error from err
 
 
 def retry_when_disk_full(action: Callable[[], T], where: str | Path, timeout_s: float,

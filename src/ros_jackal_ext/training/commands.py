@@ -88,17 +88,20 @@ def _setup_logging() -> None:
 
 
 def _learner(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.training.config import load_run_config
+    from ros_jackal_ext.training.buffer_dir import storage_errors
+    from ros_jackal_ext.training.config import check_worlds, load_run_config
     from ros_jackal_ext.training.learner import Learner
 
     _setup_logging()
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
                                                          num_actors=args.actors)
+    check_worlds(config, where=args.config)
     logdir = _default_dir(args.config, args.logdir, "logs")
     flag = _StopFlag()
-    learner = Learner(config, args.buffer, logdir, resume=args.resume, init_from=args.init_from,
-                      should_stop=flag)
-    finished = learner.run()
+    with storage_errors(args.buffer):  # ENOSPC/EROFS: one line that says what to do
+        learner = Learner(config, args.buffer, logdir, resume=args.resume,
+                          init_from=args.init_from, should_stop=flag)
+        finished = learner.run()
     print(f"learner: {'finished' if finished else 'stopped'} at {learner.env_steps} env steps, "
           f"{learner.td3.num_updates} updates; logdir {logdir}")
     return 0
@@ -106,12 +109,14 @@ def _learner(args: argparse.Namespace) -> int:
 
 def _actor(args: argparse.Namespace) -> int:
     from ros_jackal_ext.training.actor import run_actor
+    from ros_jackal_ext.training.buffer_dir import storage_errors
 
     _setup_logging()
     flag = _StopFlag()
     try:
-        report = run_actor(args.buffer, args.actor_id, max_episodes=args.max_episodes,
-                           should_stop=flag)
+        with storage_errors(args.buffer):
+            report = run_actor(args.buffer, args.actor_id, max_episodes=args.max_episodes,
+                               should_stop=flag)
     except KeyboardInterrupt:  # stopped while waiting for the learner's config
         return 130
     print(f"actor {args.actor_id}: {report.episodes} episodes, {report.steps} steps "
@@ -124,14 +129,17 @@ def _train(args: argparse.Namespace) -> int:
 
     from ros_jackal_ext.errors import ConfigError
     from ros_jackal_ext.training.buffer_dir import BufferDir
-    from ros_jackal_ext.training.config import load_run_config
+    from ros_jackal_ext.training.config import check_worlds, load_run_config
     from ros_jackal_ext.training.supervisor import Supervisor
 
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
                                                          num_actors=args.actors)
+    check_worlds(config, where=args.config)  # a bad world would crash-loop every actor
     buffer = _default_dir(args.config, args.buffer, "buffer")
     logdir = _default_dir(args.config, args.logdir, "logs")
-    existing = BufferDir(buffer).run_id()
+    if args.resume:  # the last finish's stop.json would make the new actors exit at once
+        BufferDir(buffer).clear_stop()
+    existing = None if args.resume else BufferDir(buffer).run_id()
     if existing is not None and not args.resume:  # fail before any process starts
         msg = (f"expected an empty buffer directory, got run {existing}; pass --resume to "
                "continue it, or --buffer/--logdir for a new run")

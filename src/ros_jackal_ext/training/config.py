@@ -17,7 +17,8 @@ from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos.td3 import TD3Config
 
-__all__ = ["ActorsSection", "EnvSection", "RunConfig", "TrainingSection", "load_run_config"]
+__all__ = ["ActorsSection", "EnvSection", "RunConfig", "TrainingSection", "check_worlds",
+           "load_run_config"]
 
 DEFAULT_ENV_ID = "ros_jackal_ext/MotionControlContinuousLaser-v0"
 
@@ -129,6 +130,29 @@ def run_config_from_dict(data: dict[str, Any], *, where: str | Path) -> RunConfi
                f"{2 * config.training.collect_per_step}, got {config.td3.buffer_size}")
         raise ConfigError(msg, where=where, field="td3.buffer_size")
     return config
+
+
+def check_worlds(config: RunConfig, *, where: str | Path) -> None:
+    """Resolve and parse every world of the run before any process starts.
+
+    A missing or unreadable world would otherwise crash every actor at its first episode in
+    that world, and a supervisor would restart them forever.
+
+    Raises:
+        ConfigError: naming the config, the key (``env.worlds[i]``) and the world's own error.
+    """
+    from ros_jackal_ext.errors import WorldError
+    from ros_jackal_ext.paths import resolve_world
+    from ros_jackal_ext.sim.sdf import load_world
+
+    keyed = [(f"env.worlds[{i}]", w) for i, w in enumerate(config.env.worlds)] or \
+        [("env.kwargs.world_name", str(config.env.kwargs["world_name"]))]
+    for key, world in keyed:
+        try:
+            load_world(resolve_world(world))  # as the env's backends load it
+        except WorldError as err:
+            msg = f"expected a loadable world, got {err}"
+            raise ConfigError(msg, where=where, field=key) from err
 
 
 def load_run_config(path: str | Path) -> RunConfig:

@@ -5,7 +5,11 @@ cluster would run), talking only through the buffer directory. They run in their
 so a terminal's Ctrl-C reaches the supervisor alone; it then sends SIGTERM to every child (the
 learner writes a checkpoint, actors drop their unfinished episode) and SIGKILLs any that linger.
 On Linux each child also gets PR_SET_PDEATHSIG, so even a ``kill -9`` of the supervisor leaves no
-orphans. A crashed actor is restarted and reported; if the learner exits, the run is over.
+orphans. A crashed actor is restarted and reported; one that crashes the same way
+``MAX_IDENTICAL_CRASHES`` times in a row without writing an episode ends the run with that error
+(a bad config or world would otherwise be retried forever). An actor that exits cleanly while no
+stop.json is in force (it saw the previous finish's) is restarted too. If the learner exits, the
+run is over.
 Child output goes to ``LOGDIR/logs/{learner,actor_<K>}.log``.
 """
 
@@ -26,6 +30,9 @@ __all__ = ["Supervisor"]
 
 STOP_GRACE_S = 120.0
 """How long the learner may take to write its final checkpoint after SIGTERM."""
+MAX_IDENTICAL_CRASHES = 5
+"""Consecutive crashes of one actor with the same exit code and last log line, with no episode
+written in between, after which the supervisor gives up on the run."""
 
 
 def _die_with_parent() -> None:  # runs in the child between fork and exec
@@ -53,6 +60,10 @@ class Supervisor:
         self.actors: dict[int, subprocess.Popen[bytes]] = {}
         self.restarts: dict[int, int] = {}
         self.stopping = False
+        self.gave_up: str | None = None
+        self._crashes: dict[int, tuple[str, int]] = {}  # actor -> (signature, times in a row)
+        self._started_at: dict[int, int] = {}  # actor -> its next episode number at spawn
+        self._finished: set[int] = set()
 
     def _spawn(self, args: Sequence[str], log_name: str) -> subprocess.Popen[bytes]:
         self.log_dir.mkdir(parents=True, exist_ok=True)
@@ -62,6 +73,7 @@ class Supervisor:
                                     start_new_session=True, preexec_fn=_die_with_parent)
 
     def _spawn_actor(self, actor_id: int) -> None:
+        self._started_at[actor_id] = self._next_seq(actor_id)
         self.actors[actor_id] = self._spawn(
             ["actor", "--buffer", str(self.buffer), "--id", str(actor_id)],
             f"actor_{actor_id}.log")
@@ -79,6 +91,10 @@ class Supervisor:
                 if code is not None:
                     return self._learner_exited(code)
                 self._watch_actors()
+                if self.gave_up is not None:
+                    self._report(self.gave_up)
+                    self._shutdown()
+                    return 1
                 if progress is not None:
                     progress(self.read_progress())
                 time.sleep(0.5)
@@ -94,14 +110,53 @@ class Supervisor:
     def _watch_actors(self) -> None:
         for actor_id, proc in list(self.actors.items()):
             code = proc.poll()
-            if code is None or code == 0:  # 0: the learner's stop.json, nothing to restart
+            if code is None or actor_id in self._finished:
                 continue
+            if code == 0:  # the learner's stop.json: nothing to restart, unless it was stale
+                if self._stop_in_force():
+                    self._finished.add(actor_id)
+                    continue
+                self._report(f"actor {actor_id} exited cleanly but the run is not finished "
+                             "(a stale stop.json?); restarting it")
+                time.sleep(self.restart_delay_s)
+                self._spawn_actor(actor_id)
+                continue
+            if self._same_crash_again(actor_id, code):
+                return
             self.restarts[actor_id] = self.restarts.get(actor_id, 0) + 1
             self._report(f"actor {actor_id} exited with code {code}; restarting "
                          f"(restart {self.restarts[actor_id]}, log "
                          f"{self.log_dir / f'actor_{actor_id}.log'})")
             time.sleep(self.restart_delay_s)
             self._spawn_actor(actor_id)
+
+    def _same_crash_again(self, actor_id: int, code: int) -> bool:
+        """Count identical crashes in a row; True (and ``gave_up`` set) at the limit."""
+        log_path = self.log_dir / f"actor_{actor_id}.log"
+        last = next((line for line in reversed(_tail(log_path, 5).splitlines()) if line.strip()),
+                    "(no output)")
+        signature = f"code {code}: {last.strip()}"
+        previous, times = self._crashes.get(actor_id, ("", 0))
+        progressed = self._next_seq(actor_id) > self._started_at.get(actor_id, 0)
+        times = times + 1 if signature == previous and not progressed else 1
+        self._crashes[actor_id] = (signature, times)
+        if times >= MAX_IDENTICAL_CRASHES:
+            self.gave_up = (f"error: actor {actor_id} crashed {times} times in a row the same way "
+                            f"({signature}); giving up (log {log_path})")
+        return self.gave_up is not None
+
+    def _stop_in_force(self) -> bool:
+        from ros_jackal_ext.training.buffer_dir import BufferDir
+
+        return BufferDir(self.buffer).stop_requested()
+
+    def _next_seq(self, actor_id: int) -> int:
+        from ros_jackal_ext.training.buffer_dir import BufferDir
+
+        try:
+            return BufferDir(self.buffer).next_seq(actor_id)
+        except Exception:  # progress is a hint: never let it stop the supervision
+            return 0
 
     def _learner_exited(self, code: int) -> int:
         if code != 0:
