@@ -24,6 +24,7 @@ from torch import nn
 from ros_jackal_ext.atomic import atomic_write_bytes
 from ros_jackal_ext.config import from_dict, to_dict
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.files import require_regular_file
 from ros_jackal_ext.paths import resolve_model
 from ros_jackal_ext.rl_algos.actions import scale_action
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
@@ -124,6 +125,7 @@ class Policy:
 def load_policy(path: str | Path) -> Policy:
     """Read a file written by :func:`save_policy` into a callable :class:`Policy`."""
     file = resolve_model(path)  # a bare name (extended) -> models/extended.safetensors
+    require_regular_file(file)  # a FIFO would block safe_open for good
     try:
         with safetensors.safe_open(str(file), framework="pt") as handle:
             header = handle.metadata() or {}
