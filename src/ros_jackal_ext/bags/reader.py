@@ -26,6 +26,7 @@ from ros_jackal_ext.bags.recorder import TOPICS, typestore
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.metrics import Episode, measure
 from ros_jackal_ext.evaluation.report import Row
+from ros_jackal_ext.files import require_regular_file
 
 __all__ = ["BagRun", "analyze_bags", "read_bag"]
 
@@ -50,7 +51,7 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     Raises:
         ConfigError: unreadable bag, no odometry, or no goal in the bag and none given.
     """
-    file = Path(path)
+    file = require_regular_file(path)  # a FIFO would block the bag reader for good
     goals: list[tuple[int, tuple[float, float]]] = []
     odom: list[tuple[int, float, float, float]] = []
     hits: list[int] = []
