@@ -1,4 +1,8 @@
-"""Write every generated world (and the BARN split file) and check the custom worlds' tasks."""
+"""Write every generated world (and the BARN split file) and check the custom worlds' tasks.
+
+The held-out test worlds (worlds/heldout/, heldout.py) are written with their own generator seed,
+which ``--seed`` does not change: a test set must not move when the training worlds are redrawn.
+"""
 
 from __future__ import annotations
 
@@ -13,13 +17,16 @@ import yaml
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import WorldError
 from ros_jackal_ext.paths import worlds_dir
+from ros_jackal_ext.sim.geometry import World
 from ros_jackal_ext.sim.sdf import save_world
 from ros_jackal_ext.sim.worldgen.barn import BARN_GOAL, BARN_START, barn_world
 from ros_jackal_ext.sim.worldgen.custom import LAYOUTS, custom_world, interior
+from ros_jackal_ext.sim.worldgen.heldout import HELDOUT_LAYOUTS, HELDOUT_SEED, heldout_world
 from ros_jackal_ext.sim.worldgen.race import race_world
 from ros_jackal_ext.sim.worldgen.raster import task_stats
 
-__all__ = ["MIN_CLEAR_FRACTION", "MIN_PAIR_FRACTION", "WorldReport", "generate_all", "main"]
+__all__ = ["MIN_CLEAR_FRACTION", "MIN_PAIR_FRACTION", "WorldReport", "generate_all",
+           "generate_heldout", "main"]
 
 MIN_CLEAR_FRACTION = 0.08
 """Least share of the 16 x 16 m interior that must be 1.7 m from every surface."""
@@ -47,17 +54,7 @@ def generate_all(out: Path | None = None, seed: int = 0) -> list[WorldReport]:
     out = Path(out) if out is not None else worlds_dir()
     reports: list[WorldReport] = []
     for index, (layout, _) in enumerate(LAYOUTS):
-        world = custom_world(index, seed)
-        stats = task_stats(world, interior(), seed=seed)
-        path = out / f"{world.name}.world"
-        if stats.clear_fraction < MIN_CLEAR_FRACTION or stats.pair_fraction < MIN_PAIR_FRACTION:
-            msg = (f"expected >= {MIN_CLEAR_FRACTION:.0%} clear area and >= "
-                   f"{MIN_PAIR_FRACTION:.0%} valid pairs, got {stats.clear_fraction:.1%} and "
-                   f"{stats.pair_fraction:.1%}")
-            raise WorldError(msg, where=path, field="task")
-        save_world(world, path)
-        reports.append(WorldReport(path, world.num_obstacles, layout, stats.clear_fraction,
-                                   stats.pair_fraction))
+        reports.append(_checked(custom_world(index, seed), out, layout, seed))
     for index in range(BARN_COUNT):
         world = barn_world(index, seed)
         path = out / "barn" / f"{world.name}.world"
@@ -67,7 +64,43 @@ def generate_all(out: Path | None = None, seed: int = 0) -> list[WorldReport]:
     race = race_world()
     save_world(race, out / "race.world")
     reports.append(WorldReport(out / "race.world", race.num_obstacles, "race"))
+    return reports + generate_heldout(out)
+
+
+def generate_heldout(out: Path | None = None) -> list[WorldReport]:
+    """Write ``heldout/heldout_<k>.world`` and ``heldout/worlds.yaml`` (style and seed of each).
+
+    Raises:
+        WorldError: a held-out world does not admit the thesis's random task abundantly.
+    """
+    folder = (Path(out) if out is not None else worlds_dir()) / "heldout"
+    reports = [_checked(heldout_world(index), folder, layout, HELDOUT_SEED)
+               for index, (layout, _) in enumerate(HELDOUT_LAYOUTS)]
+    body = yaml.safe_dump({
+        "seed": HELDOUT_SEED,
+        "worlds": {r.path.stem: r.layout for r in reports},
+    }, sort_keys=False)
+    header = ("# Held-out test worlds heldout/heldout_<k>.world, written by "
+              "ros_jackal_ext.sim.worldgen.heldout\n"
+              "# seed: generator seed (numpy default_rng([seed, k])); the training worlds use 0.\n"
+              "# worlds: layout style of each world. No training config may name these worlds\n"
+              "# (test/sim/test_heldout_worlds.py).\n")
+    atomic_write_text(folder / "worlds.yaml", header + body)
     return reports
+
+
+def _checked(world: World, folder: Path, layout: str, seed: int) -> WorldReport:
+    """Save ``world`` in ``folder`` if it admits the 8-11 m, 1.7 m clearance task abundantly."""
+    stats = task_stats(world, interior(), seed=seed)
+    path = folder / f"{world.name}.world"
+    if stats.clear_fraction < MIN_CLEAR_FRACTION or stats.pair_fraction < MIN_PAIR_FRACTION:
+        msg = (f"expected >= {MIN_CLEAR_FRACTION:.0%} clear area and >= "
+               f"{MIN_PAIR_FRACTION:.0%} valid pairs, got {stats.clear_fraction:.1%} and "
+               f"{stats.pair_fraction:.1%}")
+        raise WorldError(msg, where=path, field="task")
+    save_world(world, path)
+    return WorldReport(path, world.num_obstacles, layout, stats.clear_fraction,
+                       stats.pair_fraction)
 
 
 def _split_yaml(seed: int) -> str:
@@ -103,8 +136,11 @@ def print_reports(reports: Sequence[WorldReport]) -> None:
     """One line per custom world with its task statistics, then totals for the rest."""
     for r in reports:
         if r.clear_fraction is not None:
-            print(f"{r.path.name:16s} {r.layout:34s} {r.obstacles:4d} shapes  "
+            print(f"{r.path.parent.name + '/' + r.path.name:26s} {r.layout:34s} "
+                  f"{r.obstacles:4d} shapes  "
                   f"clear(1.7 m) {r.clear_fraction:6.1%}  valid 8-11 m pairs "
                   f"{r.pair_fraction:6.1%}")
     others = [r for r in reports if r.clear_fraction is None]
+    if not others:
+        return
     print(f"+ {len(others)} more worlds (BARN-style, race) in {others[0].path.parent.parent}")

@@ -1,0 +1,305 @@
+"""Model cards: what a shipped actor in models/ is, how it was trained, and how well it drives.
+
+``models/<name>.safetensors`` is the deployable actor (``rl_algos.serialize.save_policy``, weights
+optionally stored as fp16/bf16) and ``models/<name>.yaml`` its card::
+
+    name: extended
+    weights: extended.safetensors   # file beside the card
+    dtype: fp16                     # storage dtype of the weights (loaded as fp32)
+    sha256: 3f2a...                 # of the weights file: card and file cannot drift apart
+    training:                       # from LOGDIR/progress.json and the newest checkpoint
+      config: configs/td3_extended.yaml
+      commit: 8ec46bd...            # git commit of the code that trained it
+      seed: 14
+      env_steps: 1430000
+      wall_time_s: 5550.0
+      success: 0.907                # training success at the stop (stats window)
+      collision: 0.050
+    evaluation:                     # `evaluate` on one test set; the card test reruns it
+      paths: configs/paths/heldout_worlds.yaml
+      preset: thesis
+      planner: none
+      n_tasks: 100
+      successes: 80
+      success: 0.800
+      success_ci95: [0.711, 0.867]  # Wilson 95 %
+      mean_score: 78.21             # thesis score (eqs. 4.3-4.7), mean over tasks
+      collisions: 0.120             # contact events per task
+
+:func:`load_card` validates a card (unknown keys, types, sha256, internal consistency) with
+errors that name the file and the field; :func:`summarize` turns ``evaluate``'s rows into the
+``evaluation`` section, so writing a card and checking one share the same arithmetic.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import subprocess
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
+from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.statistics import wilson_interval
+from ros_jackal_ext.paths import MODEL_SUFFIX, is_model_name, models_dir, package_root
+
+__all__ = ["DTYPES", "EvaluationSummary", "ModelCard", "TrainingFacts", "card_path",
+           "check_card", "file_sha256", "format_card", "git_commit", "load_card", "repo_relative",
+           "shipped_cards", "summarize", "training_facts"]
+
+DTYPES = ("fp32", "fp16", "bf16")
+"""Storage dtypes of shipped weights; fp16 halves the file, bf16 keeps fp32's range."""
+
+
+@dataclass(frozen=True)
+class TrainingFacts:
+    """How the model was trained: read from the run's logdir and config, not typed by hand."""
+
+    config: str = spec(doc="run config file, relative to the package root")
+    commit: str = spec(doc="git commit of the code that trained the model")
+    seed: int = spec(low=0, doc="td3.seed of the run (train --seed)")
+    env_steps: int = spec(low=0, doc="env steps at the stop (progress.json)")
+    wall_time_s: float = spec(low=0.0, doc="training wall time (s, newest checkpoint's wall_s)")
+    success: float = spec(low=0.0, high=1.0, doc="training success rate at the stop")
+    collision: float = spec(low=0.0, high=1.0, doc="training collision rate at the stop")
+
+
+@dataclass(frozen=True)
+class EvaluationSummary:
+    """One ``evaluate`` run of the model on a test set (one run per task)."""
+
+    paths: str = spec(doc="path file, relative to the package root")
+    n_tasks: int = spec(low=1, doc="tasks (runs) evaluated")
+    successes: int = spec(low=0, doc="tasks with success (thesis score > 0)")
+    success: float = spec(low=0.0, high=1.0, doc="successes / n_tasks")
+    success_ci95: tuple[float, float] = spec(doc="Wilson 95 % interval of the success rate")
+    mean_score: float = spec(low=0.0, high=100.0, doc="mean thesis score (eqs. 4.3-4.7)")
+    collisions: float = spec(low=0.0, doc="mean contact events per task")
+    preset: str = spec("thesis", doc="score preset: thesis | movebase")
+    planner: str = spec("none", choices=("none", "global"), doc="evaluate --planner")
+
+
+@dataclass(frozen=True)
+class ModelCard:
+    """A shipped model's card (see the module docstring)."""
+
+    name: str = spec(doc="model name: models/<name>.safetensors")
+    weights: str = spec(doc="weights file name, beside the card")
+    dtype: str = spec(choices=DTYPES, doc="storage dtype of the weights")
+    sha256: str = spec(doc="SHA-256 of the weights file")
+    training: TrainingFacts = spec(doc="training facts")  # noqa: RUF009  (spec builds a field)
+    evaluation: EvaluationSummary = spec(doc="summary the card test rechecks")  # noqa: RUF009
+    description: str = spec("", doc="one line: what the model is for")
+    cast_max_action_error: float = spec(0.0, low=0.0, doc="largest |pi_stored - pi_fp32| over "
+                                        "the check observations (normalised action units)")
+
+
+def card_path(name: str, folder: Path | None = None) -> Path:
+    """``models/<name>.yaml`` (or in ``folder``)."""
+    return (folder or models_dir()) / f"{name}.yaml"
+
+
+def file_sha256(path: str | Path) -> str:
+    """Hex SHA-256 of a file's bytes."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def repo_relative(path: str | Path) -> str:
+    """``path`` relative to the package root when inside it (cards must not name /home/...)."""
+    resolved = Path(path).resolve()
+    try:
+        return resolved.relative_to(package_root()).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def git_commit(root: Path | None = None) -> str:
+    """HEAD of the repository at ``root`` (default: the package root), or ``unknown``."""
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root or package_root(),
+                             capture_output=True, text=True, check=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return out.stdout.strip() or "unknown"
+
+
+def load_card(path: str | Path, *, check_weights: bool = True) -> ModelCard:
+    """Read and validate a card; ``check_weights`` also checks the weights file's SHA-256.
+
+    Raises:
+        ConfigError: unknown key, bad type or range, a name that is not the file's stem,
+            numbers that contradict each other, or a missing or changed weights file
+            (each error names the file and the field).
+    """
+    file = Path(path)
+    card = from_dict(ModelCard, load_yaml(file), where=file)
+    if card.name != file.stem or not is_model_name(card.name):
+        msg = f"expected the file's stem {file.stem!r} (a bare name), got {card.name!r}"
+        raise ConfigError(msg, where=file, field="name")
+    if card.weights != f"{card.name}{MODEL_SUFFIX}":
+        msg = f"expected {card.name}{MODEL_SUFFIX}, got {card.weights!r}"
+        raise ConfigError(msg, where=file, field="weights")
+    ev = card.evaluation
+    if ev.successes > ev.n_tasks:
+        msg = f"expected at most n_tasks = {ev.n_tasks}, got {ev.successes}"
+        raise ConfigError(msg, where=file, field="evaluation.successes")
+    _close(file, "evaluation.success", ev.success, ev.successes / ev.n_tasks, 5e-4)
+    for i, (got, want) in enumerate(zip(ev.success_ci95, wilson_interval(ev.successes,
+                                                                         ev.n_tasks),
+                                        strict=True)):
+        _close(file, f"evaluation.success_ci95[{i}]", got, want, 5e-4)
+    if check_weights:
+        weights = file.with_name(card.weights)
+        if not weights.is_file():
+            msg = f"expected the weights file {weights}, got none"
+            raise ConfigError(msg, where=file, field="weights")
+        digest = file_sha256(weights)
+        if digest != card.sha256:
+            msg = f"expected the SHA-256 of {weights.name} ({digest}), got {card.sha256}"
+            raise ConfigError(msg, where=file, field="sha256")
+    return card
+
+
+def _close(file: Path, field: str, got: float, want: float, tol: float) -> None:
+    if not math.isclose(got, want, abs_tol=tol):
+        msg = f"expected {want:.4f} (from the other fields), got {got}"
+        raise ConfigError(msg, where=file, field=field)
+
+
+def shipped_cards(folder: Path | None = None) -> list[Path]:
+    """Every card in models/ (``*.yaml``), sorted; empty when nothing is shipped yet."""
+    root = folder or models_dir()
+    return sorted(root.glob("*.yaml")) if root.is_dir() else []
+
+
+def summarize(rows: Sequence[dict[str, str]], paths: str | Path, preset: str,
+              planner: str) -> EvaluationSummary:
+    """The card's evaluation section from ``evaluate``'s result rows (one row per task).
+
+    Rounded as the card stores them, so a recomputed summary compares with ``==``.
+    """
+    n = len(rows)
+    if n == 0:
+        msg = "expected at least one result row, got none"
+        raise ConfigError(msg, where=str(paths), field="evaluation")
+    k = sum(r["success"] == "yes" for r in rows)
+    low, high = wilson_interval(k, n)
+    return EvaluationSummary(
+        paths=repo_relative(paths), n_tasks=n, successes=k, success=round(k / n, 4),
+        success_ci95=(round(low, 4), round(high, 4)),
+        mean_score=round(sum(float(r["score"]) for r in rows) / n, 2),
+        collisions=round(sum(int(r["collisions"]) for r in rows) / n, 4),
+        preset=preset, planner=planner)
+
+
+def check_card(card: ModelCard, fresh: EvaluationSummary) -> list[str]:
+    """Fields where a fresh evaluation disagrees with the card (empty: the card is current)."""
+    stored = card.evaluation
+    out = []
+    for name in ("paths", "n_tasks", "successes", "preset", "planner"):
+        if getattr(stored, name) != getattr(fresh, name):
+            out.append(f"evaluation.{name}: card {getattr(stored, name)!r}, "
+                       f"now {getattr(fresh, name)!r}")
+    for name, tol in (("mean_score", 0.015), ("collisions", 1e-3)):
+        if abs(getattr(stored, name) - getattr(fresh, name)) > tol:
+            out.append(f"evaluation.{name}: card {getattr(stored, name)}, "
+                       f"now {getattr(fresh, name)}")
+    return out
+
+
+def training_facts(logdir: str | Path, config: str | Path, *, seed: int | None = None,
+                   commit: str | None = None) -> TrainingFacts:
+    """Training facts of a run, read rather than typed in.
+
+    progress.json gives steps, success and collision at the stop; the newest checkpoint's
+    state.json the wall time; the config the seed (unless ``seed``); git the commit (unless
+    ``commit``).
+
+    Raises:
+        ConfigError: a missing or malformed progress.json or checkpoint (named).
+    """
+    from ros_jackal_ext.training.checkpoints import latest_checkpoint
+    from ros_jackal_ext.training.config import load_run_config
+
+    root = Path(logdir)
+    progress = _read_json(root / "progress.json")
+    run = load_run_config(config)
+    ckpt = latest_checkpoint(root)
+    if ckpt is None:
+        msg = "expected a checkpoint (checkpoints/ckpt_*/state.json) for the wall time, got none"
+        raise ConfigError(msg, where=root, field="checkpoints")
+    state = _read_json(ckpt / "state.json").get("learner", {})
+    try:
+        steps = int(progress["env_steps"])
+        wall = float(state["wall_s"])
+        success, collision = float(progress["success"]), float(progress["collision"])
+    except (KeyError, TypeError, ValueError) as err:
+        msg = f"expected env_steps, success, collision and the checkpoint's wall_s, got {err!r}"
+        raise ConfigError(msg, where=root / "progress.json") from err
+    if int(state.get("env_steps", steps)) != steps:
+        # progress.json is rewritten at the stop, right after the final checkpoint
+        msg = (f"expected the newest checkpoint at the stop ({steps} env steps), got "
+               f"{state.get('env_steps')} in {ckpt.name}: was the run stopped cleanly?")
+        raise ConfigError(msg, where=ckpt, field="env_steps")
+    return TrainingFacts(config=repo_relative(config), commit=commit or git_commit(),
+                         seed=run.td3.seed if seed is None else seed, env_steps=steps,
+                         wall_time_s=round(wall, 1), success=round(success, 4),
+                         collision=round(collision, 4))
+
+
+def _read_json(path: Path) -> dict[str, object]:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError as err:
+        msg = "file not found"
+        raise ConfigError(msg, where=path) from err
+    except json.JSONDecodeError as err:
+        msg = f"expected JSON, got {err}"
+        raise ConfigError(msg, where=path) from err
+    if not isinstance(data, dict):
+        msg = f"expected a JSON object, got {type(data).__name__}"
+        raise ConfigError(msg, where=path)
+    return data
+
+
+_COMMENTS = {
+    "weights": "file beside this card", "dtype": "storage dtype of the weights (loaded as fp32)",
+    "sha256": "of the weights file", "cast_max_action_error": "normalised action units, vs fp32",
+    "config": "run config", "commit": "git commit of the code that trained it",
+    "seed": "td3.seed", "env_steps": "env steps at the stop", "wall_time_s": "s of training",
+    "training.success": "training success rate at the stop (stats window)",
+    "collision": "training collision rate at the stop",
+    "evaluation.success": "successes / n_tasks",
+    "paths": "test set (path file)", "n_tasks": "tasks, one run each",
+    "successes": "tasks with success", "success_ci95": "Wilson 95 % interval",
+    "mean_score": "thesis score (eqs. 4.3-4.7), mean over tasks",
+    "collisions": "contact events per task", "preset": "score preset",
+    "planner": "evaluate --planner",
+}
+
+
+def format_card(card: ModelCard, header: str = "") -> str:
+    """The card as YAML with a comment on every field (parsed back by :func:`load_card`)."""
+    lines = [f"# {line}".rstrip() for line in header.strip().splitlines()]
+
+    def emit(data: dict[str, object], indent: str, section: str) -> None:
+        for key, value in data.items():
+            if isinstance(value, dict):
+                lines.append(f"{indent}{key}:")
+                emit(value, indent + "  ", f"{key}.")
+                continue
+            text = json.dumps(value) if not isinstance(value, list) else (
+                "[" + ", ".join(json.dumps(v) for v in value) + "]")
+            comment = _COMMENTS.get(section + key, _COMMENTS.get(key, ""))
+            lines.append(f"{indent}{key}: {text}" + (f"  # {comment}" if comment else ""))
+
+    emit(to_dict(card), "", "")
+    return "\n".join(lines) + "\n"
+
+
+def with_evaluation(card: ModelCard, evaluation: EvaluationSummary) -> ModelCard:
+    """A copy of ``card`` with a new evaluation section."""
+    return replace(card, evaluation=evaluation)
