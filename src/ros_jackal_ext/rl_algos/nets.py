@@ -1,9 +1,16 @@
-"""ros_jackal's MLP actor and twin critic (ros_jackal_notes.md section 10).
+"""ros_jackal's MLP actor and twin critic (ros_jackal_notes.md section 10), and two options.
 
 Actor: flatten(stack_frame x 724) -> encoder 2x512 ReLU -> head 2x512 ReLU -> Linear -> tanh.
 Critic: two Q functions, each with its own encoder: encoder(s) ++ a -> head (514 -> 512 -> 512)
--> Linear -> 1. The twin critic keeps both members' weights stacked along a leading axis of size 2
-so one batched matmul evaluates both Q functions (the maths is that of two separate MLPs; the test
+-> Linear -> 1.
+
+Options (off in the thesis config, used by configs/td3_extended_fast.yaml): ``laser_pool``
+min-pools the 720 beams in windows of that many (the nearest return of each sector, so no
+obstacle is averaged away) before the encoder, and ``layer_norm`` puts a LayerNorm before every
+hidden ReLU (as DroQ and CrossQ do, which keeps Q learning stable at high learning rates).
+
+The twin critic keeps both members' weights stacked along a leading axis of size 2 so one batched
+matmul evaluates both Q functions (the maths is that of two separate MLPs; the test
 checks it against plain per-member ``F.linear`` layers).
 """
 
@@ -16,7 +23,9 @@ import numpy as np
 import torch
 from torch import nn
 
-__all__ = ["Actor", "NetSizes", "TwinCritic", "mlp"]
+from ros_jackal_ext.errors import ConfigError
+
+__all__ = ["Actor", "NetSizes", "TwinCritic", "features", "mlp"]
 
 
 @dataclass(frozen=True)
@@ -35,11 +44,46 @@ class NetSizes:
     """Linear+ReLU layers of the observation encoder."""
     head_layers: int = 2
     """Linear+ReLU layers of the head after the encoder (upstream's unused num_layers is not it)."""
+    laser_beams: int = 720
+    """Leading features of each frame that are LiDAR ranges (what ``laser_pool`` pools)."""
+    laser_pool: int = 1
+    """Min-pool window over the beams (1: none; 8 turns 720 beams into 90 sectors of 3 deg)."""
+    layer_norm: bool = False
+    """LayerNorm (with gain and bias) before every hidden ReLU of actor and critics."""
+
+    def __post_init__(self) -> None:
+        if self.laser_pool > 1 and (not 0 < self.laser_beams <= self.obs_dim
+                                    or self.laser_beams % self.laser_pool):
+            msg = (f"expected laser_pool ({self.laser_pool}) to divide laser_beams "
+                   f"({self.laser_beams}) <= obs_dim ({self.obs_dim})")
+            raise ConfigError(msg, where="network sizes", field="laser_pool")
 
     @property
     def flat_obs_dim(self) -> int:
-        """Length of the flattened observation fed to the encoders."""
+        """Length of the flattened raw observation (what the env emits, all frames)."""
         return self.stack_frame * self.obs_dim
+
+    @property
+    def features_dim(self) -> int:
+        """Length of the encoders' input: the observation after laser pooling."""
+        if self.laser_pool == 1:
+            return self.flat_obs_dim
+        pooled = self.laser_beams // self.laser_pool + self.obs_dim - self.laser_beams
+        return self.stack_frame * pooled
+
+
+def features(obs: torch.Tensor, sizes: NetSizes) -> torch.Tensor:
+    """Raw observations [batch, stack_frame, obs_dim] (or flat) -> encoder input [batch, features].
+
+    With ``laser_pool`` k each frame's beams become ``laser_beams / k`` sector minima; the goal
+    and last-action features pass through unchanged.
+    """
+    if sizes.laser_pool == 1:
+        return obs.flatten(1)
+    frames = obs.reshape(obs.shape[0], sizes.stack_frame, sizes.obs_dim)
+    beams = frames[..., :sizes.laser_beams]
+    sectors = beams.unflatten(-1, (-1, sizes.laser_pool)).amin(dim=-1)
+    return torch.cat([sectors, frames[..., sizes.laser_beams:]], dim=-1).flatten(1)
 
 
 def _full_precision(x: torch.Tensor) -> torch.autocast:
@@ -51,11 +95,14 @@ def _full_precision(x: torch.Tensor) -> torch.autocast:
     return torch.autocast(x.device.type, enabled=False)
 
 
-def mlp(in_dim: int, hidden: int, layers: int) -> nn.Sequential:
-    """``layers`` x (Linear + ReLU), the first from ``in_dim``, the rest ``hidden`` wide."""
+def mlp(in_dim: int, hidden: int, layers: int, *, layer_norm: bool = False) -> nn.Sequential:
+    """``layers`` x (Linear [+ LayerNorm] + ReLU): the first from ``in_dim``, then ``hidden``."""
     modules: list[nn.Module] = []
     for i in range(layers):
-        modules += [nn.Linear(in_dim if i == 0 else hidden, hidden), nn.ReLU()]
+        modules.append(nn.Linear(in_dim if i == 0 else hidden, hidden))
+        if layer_norm:
+            modules.append(nn.LayerNorm(hidden))
+        modules.append(nn.ReLU())
     return nn.Sequential(*modules)
 
 
@@ -65,13 +112,14 @@ class Actor(nn.Module):
     def __init__(self, sizes: NetSizes) -> None:
         super().__init__()
         self.sizes = sizes
-        self.encoder = mlp(sizes.flat_obs_dim, sizes.hidden, sizes.encoder_layers)
-        self.head = mlp(sizes.hidden, sizes.hidden, sizes.head_layers)
+        norm = sizes.layer_norm
+        self.encoder = mlp(sizes.features_dim, sizes.hidden, sizes.encoder_layers, layer_norm=norm)
+        self.head = mlp(sizes.hidden, sizes.hidden, sizes.head_layers, layer_norm=norm)
         self.out = nn.Linear(sizes.hidden, sizes.action_dim)
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         """Obs [batch, stack_frame, obs_dim] (or already flat) -> actions [batch, action_dim]."""
-        h = self.head(self.encoder(obs.flatten(1)))
+        h = self.head(self.encoder(features(obs, self.sizes)))
         with _full_precision(h):
             return torch.tanh(self.out(h.float()))
 
@@ -93,7 +141,9 @@ class TwinCritic(nn.Module):
 
     Layer list: encoder layers (input: flat obs), head layers (first input: hidden + action_dim),
     then the scalar output layer. Initialisation matches ``nn.Linear``'s default,
-    U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases, independently per member.
+    U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases, independently per member. With
+    ``layer_norm`` every hidden layer also has a LayerNorm gain (ones) and bias (zeros) per member,
+    applied before its ReLU and computed in fp32.
     """
 
     n_members = 2
@@ -101,7 +151,7 @@ class TwinCritic(nn.Module):
     def __init__(self, sizes: NetSizes) -> None:
         super().__init__()
         self.sizes = sizes
-        dims = [sizes.flat_obs_dim] + [sizes.hidden] * sizes.encoder_layers
+        dims = [sizes.features_dim] + [sizes.hidden] * sizes.encoder_layers
         head_in = sizes.hidden + sizes.action_dim
         dims_head = [head_in] + [sizes.hidden] * sizes.head_layers + [1]
         shapes = list(zip(dims[1:], dims[:-1], strict=True))
@@ -111,6 +161,11 @@ class TwinCritic(nn.Module):
             [nn.Parameter(torch.empty(self.n_members, o, i)) for o, i in shapes])
         self.biases = nn.ParameterList(
             [nn.Parameter(torch.empty(self.n_members, o)) for o, _ in shapes])
+        hidden_layers = len(shapes) - 1 if sizes.layer_norm else 0
+        self.norm_gains = nn.ParameterList(
+            [nn.Parameter(torch.ones(self.n_members, sizes.hidden)) for _ in range(hidden_layers)])
+        self.norm_biases = nn.ParameterList(
+            [nn.Parameter(torch.zeros(self.n_members, sizes.hidden)) for _ in range(hidden_layers)])
         self.reset_parameters()
 
     def reset_parameters(self) -> None:
@@ -131,23 +186,39 @@ class TwinCritic(nn.Module):
         """
         # Activations are kept feature-major, [m, features, batch], so every layer is a plain
         # W @ h on contiguous tensors (no transposed copies in forward or backward).
-        x = obs.flatten(1)  # [batch, flat]
+        x = features(obs, self.sizes)  # [batch, features]
         w0, b0 = self._layer(0, members)
         m, hidden, flat = w0.shape
         # The first layer sees the same input for every member: one [m*hidden, batch] GEMM.
         h = torch.addmm(b0.reshape(m * hidden, 1), w0.reshape(m * hidden, flat), x.t())
-        h = torch.relu(h).view(m, hidden, -1)  # [m, hidden, batch]
+        h = torch.relu(self._norm(0, h.view(m, hidden, -1), members))  # [m, hidden, batch]
         n_layers = len(self.weights)
         for i in range(1, n_layers - 1):
             if i == self.n_encoder:  # encoder output ++ action -> head
                 a = actions.t().to(h.dtype).unsqueeze(0).expand(m, -1, -1)  # [m, act, batch]
                 h = torch.cat([h, a], dim=1)
             w, b = self._layer(i, members)
-            h = torch.relu(torch.baddbmm(b.unsqueeze(2), w, h))  # [m, out, batch]
+            h = torch.relu(self._norm(i, torch.baddbmm(b.unsqueeze(2), w, h), members))
         w, b = self._layer(n_layers - 1, members)
         with _full_precision(h):
             q = torch.baddbmm(b.unsqueeze(2), w, h.float())  # [m, 1, batch]
         return q.squeeze(1)  # [m, batch]
+
+    def _norm(self, i: int, h: torch.Tensor, members: int) -> torch.Tensor:
+        """LayerNorm over the features of hidden layer ``i`` ([m, features, batch]), if enabled.
+
+        Statistics in fp32: bf16 means and variances of 256-512 features are too coarse.
+        """
+        if not self.sizes.layer_norm:
+            return h
+        gain, bias = self.norm_gains[i], self.norm_biases[i]
+        if members != self.n_members:
+            gain, bias = gain[:members], bias[:members]
+        with _full_precision(h):
+            x = h.float()
+            var, mean = torch.var_mean(x, dim=1, keepdim=True, correction=0)
+            x = (x - mean) * torch.rsqrt(var + 1e-5) * gain.unsqueeze(2) + bias.unsqueeze(2)
+        return x.to(h.dtype)
 
     def _layer(self, i: int, members: int) -> tuple[torch.Tensor, torch.Tensor]:
         """Layer ``i``'s stacked weights for the first ``members`` critics.

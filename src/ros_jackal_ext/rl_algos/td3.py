@@ -58,6 +58,10 @@ class TD3Config:
     """Linear+ReLU layers of each head.
 
     Upstream's num_layers key is unused; this is the real one."""
+    laser_pool: int = spec(1, low=1)
+    """Min-pool window over the 720 beams before the encoders (1: the thesis's raw beams)."""
+    layer_norm: bool = spec(False)
+    """LayerNorm before every hidden ReLU of actor and critics (the thesis: none)."""
     stack_frame: int = spec(1, low=1)
     """Observation frames stacked (history length)."""
     obs_dim: int = spec(724, low=1)
@@ -78,7 +82,8 @@ class TD3Config:
         """The network sizes part of the config."""
         return NetSizes(obs_dim=self.obs_dim, stack_frame=self.stack_frame,
                         action_dim=self.action_dim, hidden=self.hidden,
-                        encoder_layers=self.encoder_layers, head_layers=self.head_layers)
+                        encoder_layers=self.encoder_layers, head_layers=self.head_layers,
+                        laser_pool=self.laser_pool, layer_norm=self.layer_norm)
 
     def exploration_noise(self, progress: float) -> float:
         """Exploration std at ``progress`` = env steps done / total env steps.
