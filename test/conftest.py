@@ -1,10 +1,32 @@
-"""Fixtures shared across test packages."""
+"""Fixtures shared across test packages, and the ``shared`` marker's deselection.
+
+Tests that read ``../shared/reference_worlds`` (the thesis's and BARN's original worlds, kept
+beside the repository on CI machines) carry ``@pytest.mark.shared``. Where that folder is absent
+they are *deselected* (reported as such), never skipped-as-passed; the behaviours they guard are
+also covered by the small worlds under test/data/, so a fresh clone tests them anyway.
+"""
+
+from pathlib import Path
 
 import pytest
 import torch
 
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
 from ros_jackal_ext.rl_algos.serialize import save_policy
+
+SHARED = Path(__file__).resolve().parents[2] / "shared"
+"""../shared beside the repository."""
+REFERENCE_WORLDS = SHARED / "reference_worlds"
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Deselect ``shared`` tests when ../shared/reference_worlds is not there."""
+    if REFERENCE_WORLDS.is_dir():
+        return
+    shared = [item for item in items if item.get_closest_marker("shared") is not None]
+    if shared:
+        config.hook.pytest_deselected(items=shared)
+        items[:] = [item for item in items if item.get_closest_marker("shared") is None]
 
 
 @pytest.fixture(scope="session")

@@ -4,12 +4,17 @@ Each subcommand lives beside the code it drives and registers itself through an
 ``add_parser(subparsers)`` function that sets ``func`` (a callable taking the parsed args and
 returning an exit code). Modules are imported only when listed here, and heavy imports (torch,
 numba, rospy) happen inside ``func``, so ``--help`` stays fast.
+
+Like a Unix tool, a command whose output pipe closes (``ros_jackal_ext world list | head``)
+exits quietly with 141 (128 + SIGPIPE, what a shell reports for ``cat`` there), not with a
+``BrokenPipeError`` traceback.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -19,10 +24,14 @@ __all__ = ["build_parser", "main"]
 
 # module path -> registers one or more subcommands
 COMMAND_MODULES: tuple[str, ...] = (
-    "ros_jackal_ext.sim.commands",
+    "ros_jackal_ext.sim.world_cli",
     "ros_jackal_ext.evaluation.commands",
+    "ros_jackal_ext.evaluation.study_commands",  # model card/check/list, paths sample
     "ros_jackal_ext.training.commands",
+    "ros_jackal_ext.training.difficulty",
 )
+EXIT_BROKEN_PIPE = 141
+"""128 + SIGPIPE: the status a shell reports for a tool whose reader went away."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -39,14 +48,36 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run a subcommand; user errors print one clear line and exit 2."""
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    command = "?"
     try:
-        return int(args.func(args) or 0)
+        args = parser.parse_args(argv)
+        command = args.command
+        code = int(args.func(args) or 0)
+        sys.stdout.flush()  # a closed pipe shows here, inside the handler, not at exit
+    except BrokenPipeError:
+        _silence_stdout()
+        return EXIT_BROKEN_PIPE
     except RosJackalExtError as err:
-        print(f"ros_jackal_ext {args.command}: error: {err}", file=sys.stderr)
+        print(f"ros_jackal_ext {command}: error: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         return 130
+    return code
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so the interpreter's final flush cannot raise again.
+
+    The recipe of Python's ``signal`` documentation (note on SIGPIPE).
+    """
+    try:
+        fileno = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # replaced by a stream without a descriptor
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fileno)
+    os.close(devnull)
 
 
 if __name__ == "__main__":

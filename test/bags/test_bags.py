@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from rosbags.rosbag1 import Writer
 
-from ros_jackal_ext.bags.analysis import analyze_bags, read_bag
+from ros_jackal_ext.bags.reader import read_bag
 from ros_jackal_ext.bags.recorder import BagRecorder, typestore
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
-from ros_jackal_ext.evaluation.metrics import measure
+from ros_jackal_ext.evaluation.evaluate import EvalSettings, analyze_bags, evaluate
+from ros_jackal_ext.evaluation.metrics import Episode, measure
 from ros_jackal_ext.sim.geometry import Pose2D
 
 ROS_ENV = {**os.environ, "PATH": "/usr/bin:" + os.environ.get("PATH", "")}
@@ -121,7 +121,10 @@ def test_reads_a_gazebo_style_recording(tmp_path):
     _gazebo_style_bag(bag)
     with pytest.raises(ConfigError, match="expected a goal message"):
         read_bag(bag)
-    m = measure(read_bag(bag, goal=(5.0, 0.0)).episode, success_radius=0.5)
+    run = read_bag(bag, goal=(5.0, 0.0))
+    assert run.poses.shape == (301, 3)
+    assert run.times[0] == 0.0
+    m = measure(Episode(run.times, run.poses, run.collided, run.goal), success_radius=0.5)
     assert m.collisions == 2
     assert m.reached
     assert m.time_s == pytest.approx(4.52)  # first sample within 0.5 m: x = 4.52

@@ -12,7 +12,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "integration"))
 from rosutil import DEVEL_SETUP, free_port, ros_env, start, stop, wait_until
 
-from ros_jackal_ext.bags.analysis import analyze_bags
+from ros_jackal_ext.evaluation.evaluate import analyze_bags
 
 pytestmark = pytest.mark.ros
 TOPICS = "/odometry/filtered /collision /front/scan /tf /cmd_vel /move_base_simple/goal"

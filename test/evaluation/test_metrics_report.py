@@ -4,7 +4,7 @@ import pytest
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.metrics import Episode, collision_starts, measure
 from ros_jackal_ext.evaluation.paths import TestPath
-from ros_jackal_ext.evaluation.report import read_csv, result_row, summary, write_csv
+from ros_jackal_ext.evaluation.results import read_csv, result_row, summary, write_csv
 from ros_jackal_ext.evaluation.score import preset
 
 

@@ -4,10 +4,9 @@ import pytest
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.evaluation.compare import compare
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
-from ros_jackal_ext.evaluation.outputs import read_results
 from ros_jackal_ext.evaluation.paths import load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
-from ros_jackal_ext.evaluation.report import COLUMNS
+from ros_jackal_ext.evaluation.results import COLUMNS, read_result_dir
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import ScoreConfig
 from ros_jackal_ext.rl_algos.serialize import load_policy
@@ -49,7 +48,7 @@ def test_result_directory_has_tables_and_one_figure_per_path(two_evaluations):
     for name in ("a", "b"):
         assert (out / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (out / "paths.png").is_file()  # the Fig. 4.1-like overview
-    loaded = read_results(out)
+    loaded = read_result_dir(out)
     assert [len(loaded.traces[n]) for n in ("a", "b")] == [2, 2]
 
 
@@ -78,7 +77,7 @@ def test_runs_continue_after_collisions_until_a_stop_rule(tiny_policy):
 
 @pytest.mark.parametrize("lookahead", [1.0, 3.0])
 def test_the_local_goal_sits_lookahead_metres_along_the_plan(lookahead):
-    from ros_jackal_ext.envs.motion_control import GOAL_SCALE, NUM_BEAMS
+    from ros_jackal_ext.envs.observation import GOAL_SCALE, NUM_BEAMS
 
     path = load_paths("race").paths[0]
     env, _ = make_eval_env(SimBackend(), ScoreConfig(), PlannerConfig(lookahead=lookahead),

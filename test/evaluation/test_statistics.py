@@ -128,7 +128,7 @@ def test_success_with_ci_states_counts_and_interval():
 
 
 def test_results_table_reports_the_wilson_ci_beside_the_success_rate():
-    from ros_jackal_ext.evaluation.report import results_markdown
+    from ros_jackal_ext.evaluation.results import results_markdown
 
     base = {"time_s": "10.0", "distance_m": "12.0", "collisions": "0", "reached": "yes",
             "failure": "", "distance_penalty": "0.00", "time_penalty": "0.00",

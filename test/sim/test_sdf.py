@@ -10,7 +10,8 @@ from ros_jackal_ext.sim.geometry import Box, Cylinder, World
 from ros_jackal_ext.sim.sdf import load_world, save_world, world_to_sdf
 
 REFERENCE = Path(__file__).resolve().parents[3] / "shared" / "reference_worlds"  # ../shared
-pytestmark = pytest.mark.skipif(not REFERENCE.is_dir(), reason="reference worlds not present")
+# Tests reading REFERENCE carry the `shared` marker (deselected without ../shared, test/conftest.py);
+# test_sdf_fixtures.py covers the same behaviours on worlds under test/data/.
 
 # extended_notes.md section 3: model totals including the 64-segment boundary
 EXTENDED_TOTALS = [120, 97, 84, 132, 133, 146, 126, 107, 118, 102, 104, 117, 96, 123, 107, 108, 76]
@@ -20,6 +21,7 @@ def _radii(world: World) -> Counter[float]:
     return Counter(round(c.radius, 3) for c in world.cylinders)
 
 
+@pytest.mark.shared
 @pytest.mark.parametrize(("index", "total"), list(enumerate(EXTENDED_TOTALS)))
 def test_extended_world_counts(index: int, total: int) -> None:
     world = load_world(REFERENCE / "extended" / f"world_{index}.world")
@@ -27,6 +29,7 @@ def test_extended_world_counts(index: int, total: int) -> None:
     assert world.name == f"world_{index}"
 
 
+@pytest.mark.shared
 def test_extended_world_3_composition() -> None:
     world = load_world(REFERENCE / "extended" / "world_3.world")
     assert _radii(world) == Counter({0.295: 67, 0.484: 1})
@@ -39,6 +42,7 @@ def test_extended_world_3_composition() -> None:
     assert b.x_max == pytest.approx(8.24, abs=0.05)
 
 
+@pytest.mark.shared
 def test_extended_world_4_and_9_composition() -> None:
     assert _radii(load_world(REFERENCE / "extended" / "world_4.world")) == Counter(
         {0.484: 47, 0.295: 22})
@@ -47,6 +51,7 @@ def test_extended_world_4_and_9_composition() -> None:
     assert len(world_9.boxes) == 64 + 4
 
 
+@pytest.mark.shared
 def test_state_pose_and_scale_win_over_model_definition() -> None:
     world = load_world(REFERENCE / "extended" / "world_14.world")
     (box,) = [b for b in world.boxes if b.model == "unit_box_0_clone_4_clone_6_clone"]
@@ -55,6 +60,7 @@ def test_state_pose_and_scale_win_over_model_definition() -> None:
     assert (box.size_y, box.z) == (1.0, 0.5)
 
 
+@pytest.mark.shared
 def test_world_16_degenerate_cylinder() -> None:
     world = load_world(REFERENCE / "extended" / "world_16.world")
     assert _radii(world)[0.484] == 75
@@ -63,6 +69,7 @@ def test_world_16_degenerate_cylinder() -> None:
     assert tiny.x == pytest.approx(-2.53306)
 
 
+@pytest.mark.shared
 @pytest.mark.parametrize("index", range(10))
 def test_barn_worlds_are_not_double_counted(index: int) -> None:
     world = load_world(REFERENCE / "barn" / f"world_{index}.world")
@@ -73,6 +80,7 @@ def test_barn_worlds_are_not_double_counted(index: int) -> None:
         assert world.num_obstacles == 209
 
 
+@pytest.mark.shared
 def test_race_world_is_rejected_with_model_names() -> None:
     path = REFERENCE / "race" / "jackal_race.world"
     with pytest.raises(WorldError, match=r"jackal_race\.world: model: .*drc_practice_blue_cylinder "
@@ -101,6 +109,7 @@ def _assert_same(a: World, b: World) -> None:
 
 @pytest.mark.parametrize("rel", ["extended/world_14.world", "extended/world_9.world",
                                  "barn/world_3.world"])
+@pytest.mark.shared
 def test_round_trip_reference(rel: str, tmp_path: Path) -> None:
     world = load_world(REFERENCE / rel)
     out = tmp_path / f"{world.name}.world"

@@ -168,9 +168,8 @@ def test_reseeding_restarts_the_noise():
     assert np.array_equal(first, sim.scan())
 
 
+@pytest.mark.shared  # deselected without ../shared; test_sdf_fixtures.py covers Gazebo worlds
 def test_from_file_loads_a_gazebo_world():
-    if not REFERENCE_WORLD.is_file():
-        pytest.skip(f"{REFERENCE_WORLD} is not available on this machine")
     sim = Simulator.from_file(REFERENCE_WORLD)
     assert len(sim.compiled_world.cylinders) == len(sim.world.cylinders) > 0
 

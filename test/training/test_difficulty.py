@@ -3,8 +3,8 @@ from torch.utils.tensorboard import SummaryWriter
 
 from ros_jackal_ext.cli import main
 from ros_jackal_ext.envs.env_config import EnvConfig
-from ros_jackal_ext.evaluation.difficulty import world_difficulty
 from ros_jackal_ext.sim.geometry import Bounds, Box, World
+from ros_jackal_ext.training.difficulty import world_difficulty
 
 ARENA = Bounds(-8.0, -8.0, 8.0, 8.0)
 

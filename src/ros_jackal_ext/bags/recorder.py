@@ -38,22 +38,24 @@ import numpy as np
 from rosbags.rosbag1 import Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
+from ros_jackal_ext import ros_names
 from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.lidar import LidarConfig
 
 __all__ = ["TOPICS", "BagRecorder", "stamp_ns", "typestore"]
 
 TOPICS = {
-    "scan": ("/front/scan", "sensor_msgs/msg/LaserScan"),
-    "odom": ("/odometry/filtered", "nav_msgs/msg/Odometry"),
-    "tf": ("/tf", "tf2_msgs/msg/TFMessage"),
-    "tf_static": ("/tf_static", "tf2_msgs/msg/TFMessage"),
-    "cmd_vel": ("/cmd_vel", "geometry_msgs/msg/Twist"),
-    "collision": ("/collision", "std_msgs/msg/Bool"),
-    "goal": ("/move_base_simple/goal", "geometry_msgs/msg/PoseStamped"),
-    "plan": ("/move_base/NavfnROS/plan", "nav_msgs/msg/Path"),
+    "scan": (ros_names.SCAN, "sensor_msgs/msg/LaserScan"),
+    "odom": (ros_names.ODOM, "nav_msgs/msg/Odometry"),
+    "tf": (ros_names.TF, "tf2_msgs/msg/TFMessage"),
+    "tf_static": (ros_names.TF_STATIC, "tf2_msgs/msg/TFMessage"),
+    "cmd_vel": (ros_names.CMD_VEL, "geometry_msgs/msg/Twist"),
+    "collision": (ros_names.COLLISION, "std_msgs/msg/Bool"),
+    "goal": (ros_names.GOAL, "geometry_msgs/msg/PoseStamped"),
+    "plan": (ros_names.PLAN, "nav_msgs/msg/Path"),
 }
-ODOM_FRAME, BASE_FRAME = "odom", "base_link"
+"""Recorder key -> (topic, message type); the names live in :mod:`ros_jackal_ext.ros_names`."""
+ODOM_FRAME, BASE_FRAME = ros_names.ODOM_FRAME, ros_names.BASE_FRAME
 _TF_MESSAGE = "geometry_msgs/TransformStamped[] transforms\n"
 
 

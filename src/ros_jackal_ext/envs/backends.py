@@ -5,16 +5,22 @@ happened (scan, ground-truth pose, contacts, time); reward, termination and the 
 computed by the env from a :class:`Transition`, so the in-process :class:`SimBackend` and the ROS
 ``RosBackend`` (``ros_jackal_ext.ros.ros_backend``) give identical episodes for identical
 transitions.
+
+Backends are named in :data:`BACKENDS` as ``"module:Class"`` strings and imported only when
+:func:`make_backend` builds one: ``envs/`` has no static import of ``ros/`` (the arrow points from
+the adapter to the env), and rospy loads only when ``backend="ros"`` is asked for.
 """
 
 from __future__ import annotations
 
 import hashlib
+import importlib
 import struct
-from typing import NamedTuple, Protocol, runtime_checkable
+from typing import Any, NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
 
+from ros_jackal_ext.errors import ConfigError, SimulatorError
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.geometry import Pose2D, World
 from ros_jackal_ext.sim.kinematics import JackalConfig
@@ -22,7 +28,15 @@ from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.sdf import load_world
 from ros_jackal_ext.sim.simulator import Simulator
 
-__all__ = ["Backend", "SimBackend", "Transition"]
+__all__ = ["BACKENDS", "Backend", "SimBackend", "Transition", "make_backend"]
+
+BACKENDS: dict[str, str] = {
+    "sim": "ros_jackal_ext.envs.backends:SimBackend",
+    "ros": "ros_jackal_ext.ros.ros_backend:RosBackend",
+}
+"""Backend name (the env's ``backend=`` and ``evaluate --backend``) -> ``"module:Class"``.
+
+The class is built with the env's ``ros_options`` as keywords (``"sim"`` takes none)."""
 
 
 class Transition(NamedTuple):
@@ -88,7 +102,7 @@ class SimBackend:
         """The current world's simulator (after :meth:`load_world`)."""
         if self._sim is None:
             msg = "expected load_world() before reset()/step(), got no world loaded"
-            raise RuntimeError(msg)
+            raise SimulatorError(msg, where="SimBackend", field="world")
         return self._sim
 
     def load_world(self, world: str) -> World:
@@ -112,8 +126,7 @@ class SimBackend:
 
     def step(self, v: float, w: float, dt: float) -> Transition:
         """Drive the current simulator for ``dt`` seconds at (v m/s, w rad/s)."""
-        sim = self._sim
-        assert sim is not None, "step() before load_world()"
+        sim = self.simulator
         info = sim.step(v, w, dt)
         self._elapsed += dt
         return Transition(sim.scan(), sim.pose, info.collided, sim.collision_count,
@@ -128,3 +141,30 @@ class SimBackend:
 def _noise_seed(seed: int, start: Pose2D) -> int:
     digest = hashlib.blake2b(struct.pack("<q3d", seed, *start), digest_size=8).digest()
     return int.from_bytes(digest, "little")
+
+
+def make_backend(backend: str | Backend, ros_options: dict[str, Any] | None = None) -> Backend:
+    """A :data:`BACKENDS` name -> a new backend (``ros_options`` as keywords), or a Backend as is.
+
+    Raises:
+        ConfigError: an unknown backend name, ros_options with the in-process backend, or an
+            object that is not a Backend.
+    """
+    where = "MotionControlContinuousLaser"
+    names = [repr(name) for name in BACKENDS]
+    if not isinstance(backend, str):
+        if not isinstance(backend, Backend):
+            msg = f"expected {', '.join(names)} or a Backend, got {backend!r}"
+            raise ConfigError(msg, where=where, field="backend")
+        return backend
+    target = BACKENDS.get(backend)
+    if target is None:
+        msg = f"expected {' or '.join(names)}, got {backend!r}"
+        raise ConfigError(msg, where=where, field="backend")
+    if backend == "sim" and ros_options is not None:
+        msg = "expected no ros_options with backend='sim'"
+        raise ConfigError(msg, where=where, field="ros_options")
+    module, _, name = target.partition(":")
+    cls = getattr(importlib.import_module(module), name)  # rospy only when "ros" is asked for
+    made: Backend = cls(**(ros_options or {}))
+    return made

@@ -9,20 +9,17 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
-from ros_jackal_ext.envs.backends import Backend, SimBackend, Transition
+from ros_jackal_ext.envs.backends import Backend, Transition, make_backend
 from ros_jackal_ext.envs.env_config import EnvConfig, env_config
+from ros_jackal_ext.envs.observation import build_observation, observation_space
 from ros_jackal_ext.envs.reward import Reward
 from ros_jackal_ext.envs.tasks import RandomTask, fixed_task
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.paths import worlds_dir
 from ros_jackal_ext.sim.geometry import Pose2D, World
 
-__all__ = ["NUM_BEAMS", "OBS_SIZE", "MotionControlContinuousLaser", "make_backend"]
+__all__ = ["MotionControlContinuousLaser"]
 
-NUM_BEAMS = 720
-OBS_SIZE = NUM_BEAMS + 2 + 2
-GOAL_SCALE = 5.0
-"""Upstream's ``goal / 5 - 1`` scaling of the robot-frame goal ("roughly (-1, 1)")."""
 _RESET_OPTIONS = ("world", "start", "goal")
 
 
@@ -44,7 +41,7 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
     | 1     | angular velocity w | rad/s | [-3.14, 3.14]  |
 
     ## Observation Space
-    ``Box((724,), float32)``:
+    ``Box((724,), float32)``, built by :func:`~.observation.build_observation`:
 
     | index    | value                                                   | range     |
     |----------|---------------------------------------------------------|-----------|
@@ -95,16 +92,9 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         low = np.array([cfg.min_v, cfg.min_w], dtype=np.float32)
         high = np.array([cfg.max_v, cfg.max_w], dtype=np.float32)
         self.action_space = gym.spaces.Box(low, high, dtype=np.float32)
-        obs_low = np.full(OBS_SIZE, -1.0, dtype=np.float32)
-        obs_high = np.full(OBS_SIZE, 1.0, dtype=np.float32)
-        obs_low[NUM_BEAMS:NUM_BEAMS + 2], obs_high[NUM_BEAMS:NUM_BEAMS + 2] = -np.inf, np.inf
-        self.observation_space = gym.spaces.Box(obs_low, obs_high, dtype=np.float32)
+        self.observation_space = observation_space()
         self._reward = Reward(cfg.slack_reward, cfg.goal_reward, cfg.collision_reward,
                               cfg.success_reward, cfg.failure_reward)
-        # Scaling constants, computed once: the step loop only multiplies and adds.
-        self._scan_scale = 2.0 / cfg.laser_clip
-        self._v_bias, self._v_scale = 0.5 * (cfg.max_v + cfg.min_v), 0.5 * (cfg.max_v - cfg.min_v)
-        self._w_bias, self._w_scale = 0.5 * (cfg.max_w + cfg.min_w), 0.5 * (cfg.max_w - cfg.min_w)
         self._tasks: dict[str, RandomTask] = {}
         self._world_labels: dict[str, str] = {}
         self._world: World | None = None
@@ -146,7 +136,7 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         self._distance = math.hypot(dx, dy)
         self._trajectory = [(pose.x, pose.y)]
         # Upstream's reset observation carries the action (0, 0).
-        obs = self.observation_for(transition.scan, pose, dx, dy, 0.0, 0.0)
+        obs = build_observation(self.config, transition.scan, pose, dx, dy, 0.0, 0.0)
         return obs, self._info(transition, dx, dy, False)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
@@ -168,7 +158,7 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         reward = self._reward(progress, transition.collided, success, terminated or truncated)
         if self.render_mode is not None:
             self._trajectory.append((pose.x, pose.y))
-        obs = self.observation_for(transition.scan, pose, dx, dy, v, w)
+        obs = build_observation(cfg, transition.scan, pose, dx, dy, v, w)
         return obs, reward, terminated, truncated, self._info(transition, dx, dy, success)
 
     def render(self) -> np.ndarray | None:
@@ -208,26 +198,6 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
             self._tasks[name] = task
         return task.sample(self.np_random)
 
-    def observation_for(self, scan: np.ndarray, pose: Pose2D, dx: float, dy: float, v: float,
-                        w: float) -> np.ndarray:
-        """The 724-value observation for a scan, a pose, the world-frame goal offset and a command.
-
-        The one place the observation is built: the policy node and the evaluation planner's
-        local goal call it too, so a deployed policy sees exactly what it was trained on.
-        """
-        obs = np.empty(OBS_SIZE, dtype=np.float32)
-        beams = obs[:NUM_BEAMS]
-        # fmin, not minimum: a NaN range (a ROS driver's "no return") reads as laser_clip.
-        np.fmin(scan, self.config.laser_clip, out=beams)
-        beams *= self._scan_scale
-        beams -= 1.0
-        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
-        obs[NUM_BEAMS] = (c * dx + s * dy) / GOAL_SCALE - 1.0
-        obs[NUM_BEAMS + 1] = (c * dy - s * dx) / GOAL_SCALE - 1.0
-        obs[NUM_BEAMS + 2] = (v - self._v_bias) / self._v_scale
-        obs[NUM_BEAMS + 3] = (w - self._w_bias) / self._w_scale
-        return obs
-
     def _info(self, transition: Transition, dx: float, dy: float, success: bool
               ) -> dict[str, Any]:
         return {
@@ -258,27 +228,3 @@ def _relative_name(source: Path) -> str:
         return str(source.resolve().relative_to(worlds_dir().resolve()))
     except ValueError:
         return str(source.name)
-
-
-def make_backend(backend: str | Backend, ros_options: dict[str, Any] | None = None) -> Backend:
-    """``"sim"`` -> :class:`SimBackend`, ``"ros"`` -> ``RosBackend(**ros_options)``, or as is.
-
-    Raises:
-        ConfigError: an unknown backend name, or ros_options without the ROS backend.
-    """
-    if not isinstance(backend, str):
-        if not isinstance(backend, Backend):
-            msg = f"expected 'sim', 'ros' or a Backend, got {backend!r}"
-            raise ConfigError(msg, where="MotionControlContinuousLaser", field="backend")
-        return backend
-    if backend == "ros":
-        from ros_jackal_ext.ros.ros_backend import RosBackend  # rospy only when asked for
-
-        return RosBackend(**(ros_options or {}))  # type: ignore[no-any-return]
-    if backend == "sim" and ros_options is None:
-        return SimBackend()
-    if backend == "sim":
-        msg = "expected no ros_options with backend='sim'"
-        raise ConfigError(msg, where="MotionControlContinuousLaser", field="ros_options")
-    msg = f"expected 'sim' or 'ros', got {backend!r}"
-    raise ConfigError(msg, where="MotionControlContinuousLaser", field="backend")

@@ -7,10 +7,9 @@ from pathlib import Path
 
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.outputs import read_results, worlds_of
 from ros_jackal_ext.evaluation.paths import PathSet, optimal_paths
 from ros_jackal_ext.evaluation.plots import plot_comparison
-from ros_jackal_ext.evaluation.report import compare_markdown
+from ros_jackal_ext.evaluation.results import compare_markdown, read_result_dir, worlds_of
 from ros_jackal_ext.evaluation.statistics import paired_tests_markdown
 
 __all__ = ["compare"]
@@ -28,7 +27,7 @@ def compare(dirs: Sequence[Path], labels: Sequence[str] | None = None,
     if len(dirs) < 2:
         msg = f"expected at least two result directories, got {len(dirs)}"
         raise ConfigError(msg, where="compare", field="dirs")
-    results = [read_results(d) for d in dirs]
+    results = [read_result_dir(d) for d in dirs]
     names = list(labels) if labels else [str(r.meta.get("label") or d.name)
                                          for r, d in zip(results, dirs, strict=True)]
     if len(names) != len(dirs) or len(set(names)) != len(names):

@@ -1,22 +1,28 @@
-"""``ros_jackal_ext evaluate``: every test path, N runs each, into one result directory."""
+"""Evaluate a policy on test paths, live (``evaluate``) or from the bags of runs (``analyze``).
+
+Both build one :class:`~.metrics.RunRecord` per run, measured by the same
+:func:`~.metrics.measure`, and hand them to the one writer,
+:func:`~.results.write_result_dir`: a bag's directory equals its live run's but for the
+``return`` column (a bag holds no rewards). Rows follow the path file's order, then the run.
+"""
 
 from __future__ import annotations
 
+import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.metrics import Episode, RunRecord, measure
+from ros_jackal_ext.evaluation.paths import PathSet, TestPath, format_paths, load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
-from ros_jackal_ext.evaluation.runner import (
-    CLOCK_START_S,
-    RunRecord,
-    bag_name,
-    make_eval_env,
-    run_path,
-)
+from ros_jackal_ext.evaluation.results import Row, write_result_dir
+from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path
+from ros_jackal_ext.evaluation.score import preset
 
-__all__ = ["EvalSettings", "evaluate"]
+__all__ = ["EvalSettings", "analyze_bags", "evaluate"]
 
 
 @dataclass(frozen=True)
@@ -44,13 +50,8 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     Raises:
         ConfigError: bad model, path file, preset or planner name (named).
     """
+    from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.envs.motion_control import make_backend
-    from ros_jackal_ext.evaluation.outputs import write_results
-    from ros_jackal_ext.evaluation.paths import load_paths
-    from ros_jackal_ext.evaluation.plots import RunTrace
-    from ros_jackal_ext.evaluation.report import result_row
-    from ros_jackal_ext.evaluation.score import preset
     from ros_jackal_ext.rl_algos.serialize import load_policy
 
     if settings.planner not in ("none", "global"):
@@ -94,19 +95,14 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     finally:
         env.close()
         backend.close()  # the env does not own a backend it was handed (the ROS one's roslaunch)
-    rows = [result_row(r.path, r.run, r.metrics, score, r.episode_return) for r in records]
-    traces: dict[str, list[RunTrace]] = {}
-    for r, row in zip(records, rows, strict=True):
-        traces.setdefault(r.path.name, []).append(RunTrace(
-            r.metrics.trajectory, r.metrics.collision_points, r.plan, float(row["score"])))
     label = settings.label or ("with planner" if settings.planner == "global" else "policy")
     meta = {"paths": str(Path(settings.paths).resolve()) if Path(settings.paths).is_file()
             else str(settings.paths), "model": str(settings.model), "preset": settings.preset,
             "planner": settings.planner, "runs": settings.runs, "seed": settings.seed,
             "lookahead": None if planner is None else planner.lookahead,
             "backend": settings.backend, "label": label, "source": "live"}
-    write_results(settings.out, rows, traces, path_set, meta,
-                  f"Evaluation: {Path(settings.model).name} on {Path(settings.paths).name}")
+    write_result_dir(settings.out, records, path_set, score, meta,
+                     f"Evaluation: {Path(settings.model).name} on {Path(settings.paths).name}")
     return records
 
 
@@ -120,3 +116,72 @@ def _planner_config(settings: EvalSettings) -> PlannerConfig | None:
     if settings.lookahead is None:
         return PlannerConfig()
     return from_dict(PlannerConfig, {"lookahead": settings.lookahead}, where="evaluate")
+
+
+def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str | Path | None,
+                 preset_name: str = "thesis", world: str | None = None,
+                 goal: tuple[float, float] | None = None, success_radius: float = 0.5) -> list[Row]:
+    """Measure bags and write the same result directory as ``evaluate``.
+
+    A bag named ``<path>-run<k>.bag`` (as ``evaluate --record-bags`` names them) takes its world
+    and optimal distance from ``paths_file``. Other bags need ``world``: the path is then the
+    bag's name, its start the first odometry pose, and its optimal distance is computed
+    (evaluation.optimal) and written to ``DIR/paths.yaml`` beside the results. Rows are ordered
+    as ``paths_file`` lists the paths, then by run; bags of other paths follow, by name
+    (``path_2`` before ``path_10``).
+
+    Raises:
+        ConfigError: a bag not in ``paths_file``, neither ``paths_file`` nor ``world``, or a bag
+            that cannot be read.
+    """
+    from ros_jackal_ext.atomic import atomic_write_text
+    from ros_jackal_ext.bags.reader import read_bag
+    from ros_jackal_ext.evaluation.optimal import VisibilityGraph
+    from ros_jackal_ext.paths import resolve_world
+    from ros_jackal_ext.sim.sdf import load_world
+
+    if paths_file is None and world is None:
+        msg = "expected --paths FILE or --world NAME, got neither"
+        raise ConfigError(msg, where="analyze", field="--paths")
+    score = preset(preset_name)
+    known = {p.name: p for p in load_paths(paths_file).paths} if paths_file else {}
+    graph = VisibilityGraph(load_world(resolve_world(world))) if world else None
+    records: list[RunRecord] = []
+    for bag in bags:
+        name, run = _bag_run(bag)
+        data = read_bag(bag, goal)
+        episode = Episode(data.times, data.poses, data.collided, data.goal)
+        if name in known:
+            path = known[name]
+        elif graph is not None:
+            x, y, yaw = (float(v) for v in episode.poses[0])
+            best = graph.shortest_path((x, y), episode.goal)
+            path = TestPath(name, (x, y, yaw), episode.goal, best.length, str(world))
+        else:
+            msg = f"expected a path named {name!r} in {paths_file}, got none"
+            raise ConfigError(msg, where=bag, field="name")
+        records.append(RunRecord(path, run, episode, measure(episode, success_radius), None,
+                                 data.plan))
+    order = {name: k for k, name in enumerate(known)}
+    records.sort(key=lambda r: (order.get(r.path.name, len(order)), _natural(r.path.name), r.run))
+    path_set = PathSet(tuple({r.path.name: r.path for r in records}.values()), "")
+    listing = Path(paths_file).resolve() if paths_file else Path(out).resolve() / "paths.yaml"
+    if not paths_file:
+        Path(out).mkdir(parents=True, exist_ok=True)
+        atomic_write_text(listing, format_paths(path_set, "Paths measured from bags by analyze."))
+    meta = {"paths": str(listing), "preset": preset_name, "source": "bags",
+            "bags": len(records), "label": "bags"}
+    return write_result_dir(out, records, path_set, score, meta,
+                            f"Analysis of {len(records)} bag(s)")
+
+
+def _bag_run(bag: str | Path) -> tuple[str, int]:
+    """``<path>-run<k>.bag`` -> (path, k); any other bag is run 0 of the path named as its stem."""
+    match = re.fullmatch(r"(.+)-run(\d+)", Path(bag).name.removesuffix(".bag"))
+    return (match.group(1), int(match.group(2))) if match else (Path(bag).stem, 0)
+
+
+def _natural(name: str) -> list[tuple[int, int | str]]:
+    """Sort key reading digit runs as numbers: path_2 before path_10."""
+    return [(0, int(part)) if part.isdigit() else (1, part)
+            for part in re.split(r"(\d+)", name) if part]

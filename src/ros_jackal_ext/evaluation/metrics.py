@@ -13,6 +13,9 @@ run's that recorded it by construction, and a bag from ``rosbag record`` is meas
   simulator; a release and re-touch inside one 0.2 s control step is not resolved (the
   simulator's own ``collision_count``, which sees sub-steps, may be higher in that rare case).
 * **reached**: some sample lies within ``success_radius`` of the goal; the run ends at the first.
+
+A :class:`RunRecord` is one finished run, live or read from a bag: what the result directory
+(:mod:`~.results`) is written from.
 """
 
 from __future__ import annotations
@@ -22,8 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.paths import TestPath
 
-__all__ = ["Episode", "RunMetrics", "collision_starts", "measure"]
+__all__ = ["Episode", "RunMetrics", "RunRecord", "collision_starts", "measure"]
 
 COLLISION_GAP_S = 0.5
 """s; longer than a control step (0.2 s), far longer than Gazebo's contact-message period."""
@@ -60,6 +64,20 @@ class RunMetrics:
     """(x, y) where each collision event began, [collisions, 2]."""
     trajectory: np.ndarray
     """(x, y) of the measured samples, [steps + 1, 2]."""
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """One finished run: the path it drove, its samples, metrics, return and last plan."""
+
+    path: TestPath
+    run: int
+    episode: Episode
+    metrics: RunMetrics
+    episode_return: float | None
+    """The sum of rewards; None for a run read from a bag (a bag holds no rewards)."""
+    plan: np.ndarray
+    """The planner's last plan, (M, 2); empty without a planner."""
 
 
 def collision_starts(times: np.ndarray, collided: np.ndarray,

@@ -1,4 +1,15 @@
-"""results.csv and results.md: one row per run, tables shaped like thesis Tables 4.2-4.8.
+"""The result directory: written by ``evaluate`` and ``analyze``, read by ``compare``.
+
+One writer, :func:`write_result_dir`, turns finished runs (:class:`~.metrics.RunRecord`, live or
+from bags) into:
+
+* ``DIR/results.csv``: one row per run (:data:`COLUMNS`);
+* ``DIR/results.md``: tables shaped like thesis Tables 4.2-4.8;
+* ``DIR/<path>.png``: one trajectory figure per path, and ``DIR/paths.png`` (all pairs, like
+  Fig. 4.1) when they share one world;
+* ``DIR/trajectories.npz``: every run's trajectory, collision points and last plan (no pickle);
+* ``DIR/meta.json``: which path file, preset and settings produced them, so ``compare`` can
+  redraw the worlds.
 
 Rows are formatted strings (fixed decimals) so that a live run and the analysis of its bag write
 byte-identical metric columns. ``return`` is empty for rows recomputed from bags (a bag holds no
@@ -11,16 +22,19 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from ros_jackal_ext.atomic import atomic_write_text
+from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.metrics import RunMetrics
-from ros_jackal_ext.evaluation.paths import TestPath
+from ros_jackal_ext.evaluation.metrics import RunMetrics, RunRecord
+from ros_jackal_ext.evaluation.paths import PathSet, TestPath, load_paths, optimal_paths
+from ros_jackal_ext.evaluation.plots import RunTrace, plot_path, plot_path_set
 from ros_jackal_ext.evaluation.score import (
     BARN_CLIP_ICRA2022,
     BARN_CLIP_LATER,
@@ -30,9 +44,12 @@ from ros_jackal_ext.evaluation.score import (
     spl,
 )
 from ros_jackal_ext.evaluation.statistics import success_with_ci
+from ros_jackal_ext.paths import resolve_world
+from ros_jackal_ext.sim.geometry import World
 
-__all__ = ["COLUMNS", "compare_markdown", "read_csv", "result_row", "results_markdown",
-           "summary", "write_csv"]
+__all__ = ["COLUMNS", "ResultDir", "Row", "compare_markdown", "read_csv", "read_result_dir",
+           "result_row", "results_markdown", "summary", "worlds_of", "write_csv",
+           "write_result_dir"]
 
 COLUMNS = ("path", "run", "world", "time_s", "distance_m", "collisions", "reached", "score",
            "failure", "distance_penalty", "time_penalty", "collision_penalty",
@@ -166,6 +183,104 @@ def compare_markdown(results: Sequence[Sequence[Row]], labels: Sequence[str]) ->
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
+
+# -- the directory -------------------------------------------------------------------------------
+
+_PARTS = ("trajectory", "collisions", "plan")
+
+
+class ResultDir:
+    """A loaded result directory: rows, traces per path, meta and its path set."""
+
+    def __init__(self, rows: list[Row], traces: dict[str, list[RunTrace]], meta: dict[str, Any],
+                 paths: PathSet) -> None:
+        self.rows, self.traces, self.meta, self.paths = rows, traces, meta, paths
+
+
+def worlds_of(paths: PathSet) -> dict[str, World]:
+    """Every world the path set uses, loaded once."""
+    from ros_jackal_ext.sim.sdf import load_world
+
+    return {w: load_world(resolve_world(w)) for w in dict.fromkeys(p.world for p in paths.paths)}
+
+
+def write_result_dir(out: str | Path, records: Sequence[RunRecord], paths: PathSet,
+                     score: ScoreConfig, meta: Mapping[str, Any], title: str) -> list[Row]:
+    """Write the whole result directory (see module docstring) for ``records``, in their order.
+
+    Live runs and bag analyses both end here, so their directories differ only where their
+    records do (a bag has no return).
+
+    Args:
+        out: the directory (created if missing).
+        records: the runs, in the order the tables list them.
+        paths: the path set the runs drove; figures are drawn for the paths with runs.
+        score: the preset the rows are scored with.
+        meta: settings written to meta.json and the head of results.md (``paths`` and
+            ``label`` are read back by ``compare``).
+        title: the heading of results.md.
+
+    Returns:
+        The CSV rows, one per record.
+    """
+    rows = [result_row(r.path, r.run, r.metrics, score, r.episode_return) for r in records]
+    traces: dict[str, list[RunTrace]] = {}
+    for r, row in zip(records, rows, strict=True):
+        traces.setdefault(r.path.name, []).append(RunTrace(
+            r.metrics.trajectory, r.metrics.collision_points, r.plan, float(row["score"])))
+    directory = Path(out)
+    directory.mkdir(parents=True, exist_ok=True)
+    write_csv(directory / "results.csv", rows)
+    settings = ", ".join(f"{k}: {v}" for k, v in meta.items())
+    atomic_write_text(directory / "results.md", results_markdown(rows, title, settings))
+    arrays: dict[str, np.ndarray] = {}
+    for name, runs in traces.items():
+        for k, trace in enumerate(runs):
+            for part in _PARTS:
+                arrays[f"{name}__{k}__{part}"] = np.asarray(getattr(trace, part), dtype=np.float64)
+            arrays[f"{name}__{k}__score"] = np.array(trace.score)
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    atomic_write_bytes(directory / "trajectories.npz", buffer.getvalue())
+    atomic_write_text(directory / "meta.json", json.dumps(dict(meta), indent=2) + "\n")
+    worlds = worlds_of(paths)
+    best = {p.name: o.points for p, o in zip(paths.paths, optimal_paths(paths), strict=True)}
+    for path in paths.paths:
+        if path.name in traces:
+            plot_path(directory / f"{path.name}.png", worlds[path.world], path, best[path.name],
+                      traces[path.name], label=str(meta.get("label", "run")))
+    if len(worlds) == 1:  # an overview like Fig. 4.1 when all paths share one world
+        (world,) = worlds.values()
+        plot_path_set(directory / "paths.png", world, paths.paths, best)
+    return rows
+
+
+def read_result_dir(directory: str | Path) -> ResultDir:
+    """Load a result directory written by :func:`write_result_dir`.
+
+    Raises:
+        ConfigError: a missing or malformed file (named).
+    """
+    root = Path(directory)
+    rows = read_csv(root / "results.csv")
+    try:
+        meta = json.loads((root / "meta.json").read_text(encoding="utf-8"))
+    except (FileNotFoundError, json.JSONDecodeError) as err:
+        msg = f"expected a JSON object ({err})"
+        raise ConfigError(msg, where=root / "meta.json") from err
+    traces: dict[str, list[RunTrace]] = {}
+    with np.load(root / "trajectories.npz", allow_pickle=False) as data:
+        keys = sorted({k.rsplit("__", 1)[0] for k in data.files},
+                      key=lambda k: int(k.rsplit("__", 1)[1]))
+        for key in keys:
+            name = key.rsplit("__", 1)[0]
+            trace = RunTrace(*(data[f"{key}__{part}"] for part in _PARTS),
+                             float(data[f"{key}__score"]))
+            traces.setdefault(name, []).append(trace)
+    return ResultDir(rows, traces, meta, load_paths(meta["paths"]))
+
+
+# -- formatting helpers -------------------------------------------------------------------------
 
 def _reason(row: Row) -> str:
     if row["failure"]:

@@ -1,7 +1,7 @@
 """Evaluation runs as in thesis chapter 4: a policy drives every test path, runs are measured.
 
-The env (``MotionControlContinuousLaser``) stays the one place observations are built; the
-runner only changes what it is asked:
+Observations come from ``envs.observation.build_observation``, as in training; the runner only
+changes what the env is asked:
 
 * ``max_collision`` is effectively unbounded and ``max_step`` covers the preset's time limit, so
   an episode continues after collisions, counting them, until the runner's own stop rules:
@@ -10,15 +10,14 @@ runner only changes what it is asked:
 * The backend is wrapped in a :class:`Tap` that remembers the last transition and command, the
   raw material for the bag and the planner (the env's observation clips the scan at 5 m).
 * With ``planner="global"`` a :class:`LocalGoal` wrapper replaces the goal entries of each
-  observation by the planner's local goal, via the env's own observation builder, before any
-  frame stacking; the policy never sees the final goal (Experiment 2).
+  observation by the planner's local goal, rebuilt with the same observation function and the
+  env's config, before any frame stacking; the policy never sees the final goal (Experiment 2).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -26,14 +25,15 @@ import gymnasium as gym
 import numpy as np
 
 from ros_jackal_ext.envs.backends import Backend, Transition
-from ros_jackal_ext.evaluation.metrics import Episode, RunMetrics, measure
+from ros_jackal_ext.envs.env_config import EnvConfig
+from ros_jackal_ext.envs.observation import build_observation
+from ros_jackal_ext.evaluation.metrics import Episode, RunRecord, measure
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.evaluation.planner import GlobalPlanner, PlannerConfig
 from ros_jackal_ext.evaluation.score import ScoreConfig
 from ros_jackal_ext.sim.geometry import Pose2D, World
 
-__all__ = ["CLOCK_START_S", "LocalGoal", "RunRecord", "Tap", "bag_name", "make_eval_env",
-           "run_path"]
+__all__ = ["CLOCK_START_S", "LocalGoal", "Tap", "bag_name", "make_eval_env", "run_path"]
 
 CLOCK_START_S = 1.0
 """First bag stamp (s): ROS reads time 0 as 'no stamp'."""
@@ -69,12 +69,20 @@ class Tap:
 
 
 class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
-    """Feed the mapless planner's local goal to the policy in place of the final goal."""
+    """Feed the mapless planner's local goal to the policy in place of the final goal.
 
-    def __init__(self, env: gym.Env[np.ndarray, np.ndarray], tap: Tap,
+    Args:
+        env: the evaluation env (not yet frame-stacked).
+        tap: the Tap the env drives, whose last transition the planner reads.
+        env_config: the env's config, which sets the observation's scaling.
+        config: the planner's settings.
+    """
+
+    def __init__(self, env: gym.Env[np.ndarray, np.ndarray], tap: Tap, env_config: EnvConfig,
                  config: PlannerConfig | None = None) -> None:
         super().__init__(env)
         self.tap = tap
+        self.env_config = env_config
         self.config = config or PlannerConfig()
         self.planner: GlobalPlanner | None = None
 
@@ -92,11 +100,8 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
         assert last is not None, "observation() before reset()"
         assert planner is not None, "observation() before reset()"
         local = planner.update(last.pose, last.scan, last.time)
-        base: Any = self.env.unwrapped
-        # the env's own builder (one source of truth for scaling); envs has no public hook yet
-        obs: np.ndarray = base.observation_for(last.scan, last.pose, local[0] - last.pose.x,
-                                            local[1] - last.pose.y, *self.tap.command)
-        return obs
+        return build_observation(self.env_config, last.scan, last.pose, local[0] - last.pose.x,
+                                 local[1] - last.pose.y, *self.tap.command)
 
 
 def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,
@@ -111,26 +116,14 @@ def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig |
 
     tap = Tap(backend)
     max_step = math.ceil(score.max_time_s / time_step - 1e-9)
-    env: gym.Env[np.ndarray, np.ndarray] = MotionControlContinuousLaser(
-        backend=tap, max_collision=2**31 - 1, max_step=max_step, time_step=time_step,
-        task="fixed")
+    base = MotionControlContinuousLaser(backend=tap, max_collision=2**31 - 1, max_step=max_step,
+                                        time_step=time_step, task="fixed")
+    env: gym.Env[np.ndarray, np.ndarray] = base
     if planner is not None:
-        env = LocalGoal(env, tap, planner)
+        env = LocalGoal(env, tap, base.config, planner)
     if stack_frame > 1:
         env = StackFrame(env, stack_frame)
     return env, tap
-
-
-@dataclass(frozen=True)
-class RunRecord:
-    """One finished run: its samples, metrics, return and the planner's last plan."""
-
-    path: TestPath
-    run: int
-    episode: Episode
-    metrics: RunMetrics
-    episode_return: float
-    plan: np.ndarray
 
 
 class _StateLog:

@@ -19,6 +19,7 @@ from rospy.numpy_msg import numpy_msg
 from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import Marker, MarkerArray
 
+from ros_jackal_ext import ros_names
 from ros_jackal_ext.sim.geometry import Box, Pose2D, World
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
@@ -28,8 +29,6 @@ __all__ = ["NumpyLaserScan", "footprint", "laser_transform", "odom_transform", "
            "stamp_ns", "twist_command", "twist_msg", "world_markers", "yaw_from_quaternion"]
 
 NumpyLaserScan = numpy_msg(LaserScan)
-ODOM_FRAME = "odom"
-BASE_FRAME = "base_link"
 
 
 def stamp(t: float) -> rospy.Time:
@@ -97,8 +96,8 @@ def odometry_message(pose: Pose2D, velocity: tuple[float, float], t: float) -> O
     """Odometry odom -> base_link: ground-truth pose, twist in base_link (REP 105)."""
     msg = Odometry()
     msg.header.stamp = stamp(t)
-    msg.header.frame_id = ODOM_FRAME
-    msg.child_frame_id = BASE_FRAME
+    msg.header.frame_id = ros_names.ODOM_FRAME
+    msg.child_frame_id = ros_names.BASE_FRAME
     msg.pose.pose = pose_msg(pose)
     msg.twist.twist = twist_msg(*velocity)
     return msg
@@ -108,8 +107,8 @@ def odom_transform(pose: Pose2D, t: float) -> TransformStamped:
     """The odom -> base_link TF at simulated time ``t``."""
     msg = TransformStamped()
     msg.header.stamp = stamp(t)
-    msg.header.frame_id = ODOM_FRAME
-    msg.child_frame_id = BASE_FRAME
+    msg.header.frame_id = ros_names.ODOM_FRAME
+    msg.child_frame_id = ros_names.BASE_FRAME
     msg.transform.translation.x, msg.transform.translation.y = pose.x, pose.y
     msg.transform.rotation = quaternion_from_yaw(pose.yaw)
     return msg
@@ -119,7 +118,7 @@ def laser_transform(lidar: LidarConfig, t: float) -> TransformStamped:
     """The static base_link -> front_laser mount."""
     msg = TransformStamped()
     msg.header.stamp = stamp(t)
-    msg.header.frame_id = BASE_FRAME
+    msg.header.frame_id = ros_names.BASE_FRAME
     msg.child_frame_id = lidar.frame_id
     msg.transform.translation.x, msg.transform.translation.y = lidar.mount_x, lidar.mount_y
     msg.transform.rotation.w = 1.0
@@ -135,7 +134,7 @@ def world_markers(world: World, t: float) -> MarkerArray:
     for index, shape in enumerate(world.shapes):
         marker = Marker()
         marker.header.stamp = stamp(t)
-        marker.header.frame_id = ODOM_FRAME
+        marker.header.frame_id = ros_names.ODOM_FRAME
         marker.ns, marker.id, marker.action = "obstacles", index, Marker.ADD
         if isinstance(shape, Box):
             marker.type = Marker.CUBE
@@ -157,7 +156,7 @@ def footprint(robot: JackalConfig, t: float) -> PolygonStamped:
     """The collision footprint (the simulator's oriented rectangle) in base_link."""
     msg = PolygonStamped()
     msg.header.stamp = stamp(t)
-    msg.header.frame_id = BASE_FRAME
+    msg.header.frame_id = ros_names.BASE_FRAME
     hx, hy = robot.half_length, robot.half_width
     msg.polygon.points = [Point32(x, y, 0.0) for x, y in ((hx, hy), (-hx, hy), (-hx, -hy),
                                                           (hx, -hy))]

@@ -9,7 +9,6 @@ nobody drains would block roslaunch once full). It gets SIGTERM if this process 
 from __future__ import annotations
 
 import atexit
-import ctypes
 import os
 import signal
 import socket
@@ -20,7 +19,9 @@ from typing import Any
 
 import rosgraph
 
+from ros_jackal_ext import ros_names
 from ros_jackal_ext.paths import package_root
+from ros_jackal_ext.processes import die_with_parent
 
 __all__ = ["SimLaunch", "master_up", "serves_sim"]
 
@@ -51,7 +52,7 @@ class SimLaunch:
         self._log = tempfile.TemporaryFile()  # noqa: SIM115
         self._proc = subprocess.Popen(["bash", "-c", command], env=env, start_new_session=True,
                                       stdout=self._log, stderr=subprocess.STDOUT,
-                                      preexec_fn=_die_with_parent)
+                                      preexec_fn=die_with_parent)
         atexit.register(self.stop)
 
     @property
@@ -86,11 +87,6 @@ class SimLaunch:
         atexit.unregister(self.stop)
 
 
-def _die_with_parent() -> None:
-    """In the launched child: SIGTERM it if we die first."""
-    ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-
-
 def _system_state(uri: str) -> Any:
     if not uri:
         return None
@@ -108,4 +104,4 @@ def master_up(uri: str) -> bool:
 def serves_sim(uri: str) -> bool:
     """A master answers at ``uri`` and someone there serves /gazebo/unpause_physics."""
     state = _system_state(uri)
-    return state is not None and any(name == "/gazebo/unpause_physics" for name, _ in state[2])
+    return state is not None and any(name == ros_names.UNPAUSE_PHYSICS for name, _ in state[2])

@@ -1,8 +1,9 @@
 """Deploy a trained actor: scan + odometry + goal in, /cmd_vel out (``rosrun ... policy_node``).
 
-The observation is built by the env's own code (``MotionControlContinuousLaser.observation_for``,
-with the env's config), so the scaling the policy was trained on cannot drift; the command is
-the policy's output clipped to the env's action box, as ``env.step`` clips it. Runs on ROS time
+The observation is built by the env's own function (``envs.observation.build_observation``, with
+the env's config), so the scaling the policy was trained on cannot drift; the command is the
+policy's output clipped to the env's action box, as ``env.step`` clips it. No env or simulator
+is built: the node needs only the config. Runs on ROS time
 (simulated with our sim node or Gazebo, wall time on a robot).
 
 Parameters (read once at start into :class:`PolicyNodeConfig`):
@@ -39,8 +40,10 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, String
 from visualization_msgs.msg import Marker
 
+from ros_jackal_ext import ros_names
 from ros_jackal_ext.config import from_dict, spec
-from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
+from ros_jackal_ext.envs.env_config import EnvConfig, env_config
+from ros_jackal_ext.envs.observation import OBS_SIZE, build_observation
 from ros_jackal_ext.errors import ConfigError, RosJackalExtError
 from ros_jackal_ext.paths import package_root
 from ros_jackal_ext.rl_algos import load_policy
@@ -70,10 +73,13 @@ class PolicyNode:
     def __init__(self, config: PolicyNodeConfig) -> None:
         self.config = config
         self.policy = load_policy(_resolve_model(config.policy))
-        self.env = MotionControlContinuousLaser(**config.env)  # observation code + config only
-        if self.policy.sizes.flat_obs_dim != self.env.observation_space.shape[0]:
-            msg = (f"expected an actor for {self.env.observation_space.shape[0]} observations "
-                   f"(stack_frame 1), got {self.policy.sizes.flat_obs_dim}")
+        self.env_config: EnvConfig = env_config(config.env, where="policy_node ~env")
+        env = self.env_config  # the env's action box, as env.step clips to it
+        self._low = np.array([env.min_v, env.min_w], dtype=np.float32)
+        self._high = np.array([env.max_v, env.max_w], dtype=np.float32)
+        if self.policy.sizes.flat_obs_dim != OBS_SIZE:
+            msg = (f"expected an actor for {OBS_SIZE} observations (stack_frame 1), "
+                   f"got {self.policy.sizes.flat_obs_dim}")
             raise ConfigError(msg, where=config.policy, field="sizes")
         self._lock = threading.Lock()
         self._scan: Any = None
@@ -82,15 +88,14 @@ class PolicyNode:
         self._goal: Pose2D | None = None
         self._last_action = (0.0, 0.0)
         self._status = ""
-        self._cmd_pub = rospy.Publisher("/cmd_vel", Twist, queue_size=1, tcp_nodelay=True)
+        self._cmd_pub = rospy.Publisher(ros_names.CMD_VEL, Twist, queue_size=1, tcp_nodelay=True)
         self._status_pub = rospy.Publisher("~status", String, queue_size=1, latch=True)
         self._marker_pub = rospy.Publisher("~goal_marker", Marker, queue_size=1, latch=True)
-        rospy.Subscriber("/front/scan", conv.NumpyLaserScan, self._on_scan, queue_size=1,
+        rospy.Subscriber(ros_names.SCAN, conv.NumpyLaserScan, self._on_scan, queue_size=1,
                          tcp_nodelay=True)
-        rospy.Subscriber("/odometry/filtered", Odometry, self._on_odom, queue_size=1,
-                         tcp_nodelay=True)
-        rospy.Subscriber("/move_base_simple/goal", PoseStamped, self._on_goal, queue_size=1)
-        rospy.Subscriber("/collision", Bool, self._on_collision, queue_size=10)
+        rospy.Subscriber(ros_names.ODOM, Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)
+        rospy.Subscriber(ros_names.GOAL, PoseStamped, self._on_goal, queue_size=1)
+        rospy.Subscriber(ros_names.COLLISION, Bool, self._on_collision, queue_size=10)
         self._set_status("idle")
         self._timer = rospy.Timer(rospy.Duration(1.0 / config.rate), self._on_tick)
 
@@ -104,9 +109,9 @@ class PolicyNode:
 
     def _on_goal(self, msg: PoseStamped) -> None:
         goal = conv.pose2d_from_msg(msg.pose)
-        if msg.header.frame_id not in ("", conv.ODOM_FRAME):
+        if msg.header.frame_id not in ("", ros_names.ODOM_FRAME):
             rospy.logwarn("goal frame %s taken as %s (no localisation: mapless navigation)",
-                          msg.header.frame_id, conv.ODOM_FRAME)
+                          msg.header.frame_id, ros_names.ODOM_FRAME)
         with self._lock:
             self._goal, self._last_action = goal, (0.0, 0.0)
         self._publish_marker(goal)
@@ -126,13 +131,12 @@ class PolicyNode:
             self._stop("scan_lost")
             return
         dx, dy = goal.x - pose.x, goal.y - pose.y
-        if math.hypot(dx, dy) < self.env.config.success_radius:
+        if math.hypot(dx, dy) < self.env_config.success_radius:
             self._stop("reached")
             return
-        obs = self.env.observation_for(np.asarray(scan, dtype=np.float32), pose, dx, dy,
-                                    last_v, last_w)
-        low, high = self.env.action_space.low, self.env.action_space.high
-        v, w = (float(a) for a in np.clip(self.policy(obs), low, high))
+        obs = build_observation(self.env_config, np.asarray(scan, dtype=np.float32), pose, dx, dy,
+                                last_v, last_w)
+        v, w = (float(a) for a in np.clip(self.policy(obs), self._low, self._high))
         with self._lock:
             self._last_action = (v, w)
         self._cmd_pub.publish(conv.twist_msg(v, w))
@@ -151,12 +155,12 @@ class PolicyNode:
 
     def _publish_marker(self, goal: Pose2D) -> None:
         marker = Marker()
-        marker.header.frame_id = conv.ODOM_FRAME
+        marker.header.frame_id = ros_names.ODOM_FRAME
         marker.header.stamp = rospy.Time.now()
         marker.ns, marker.id = "goal", 0
         marker.type, marker.action = Marker.CYLINDER, Marker.ADD
         marker.pose = conv.pose_msg(goal)
-        radius = self.env.config.success_radius
+        radius = self.env_config.success_radius
         marker.scale.x = marker.scale.y = 2.0 * radius
         marker.scale.z = 0.05
         marker.color.r, marker.color.g, marker.color.b, marker.color.a = 0.1, 0.8, 0.2, 0.6

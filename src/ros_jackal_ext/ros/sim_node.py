@@ -56,6 +56,7 @@ from std_msgs.msg import Bool, UInt32
 from std_srvs.srv import Empty, EmptyResponse, Trigger, TriggerResponse
 from visualization_msgs.msg import MarkerArray
 
+from ros_jackal_ext import ros_names
 from ros_jackal_ext.config import from_dict, spec
 from ros_jackal_ext.errors import RosJackalExtError
 from ros_jackal_ext.paths import resolve_world
@@ -118,24 +119,24 @@ class SimNode:
         self._cmd_fresh = False
         self._sim.set_pose(config.spawn)
 
-        self._scan_pub = rospy.Publisher("/front/scan", LaserScan, queue_size=10)
-        self._odom_pub = rospy.Publisher("/odometry/filtered", Odometry, queue_size=10)
-        self._collision_pub = rospy.Publisher("/collision", Bool, queue_size=10)
-        self._count_pub = rospy.Publisher("/collision_count", UInt32, queue_size=10)
-        self._clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
+        self._scan_pub = rospy.Publisher(ros_names.SCAN, LaserScan, queue_size=10)
+        self._odom_pub = rospy.Publisher(ros_names.ODOM, Odometry, queue_size=10)
+        self._collision_pub = rospy.Publisher(ros_names.COLLISION, Bool, queue_size=10)
+        self._count_pub = rospy.Publisher(ros_names.COLLISION_COUNT, UInt32, queue_size=10)
+        self._clock_pub = rospy.Publisher(ros_names.CLOCK, Clock, queue_size=10)
         self._tf = tf2_ros.TransformBroadcaster()
         self._static_tf = tf2_ros.StaticTransformBroadcaster()
         self._static_tf.sendTransform(conv.laser_transform(self._sim.lidar, self.now))
         self._world_pub = rospy.Publisher("~world_markers", MarkerArray, queue_size=1, latch=True)
         self._footprint_pub = rospy.Publisher("~footprint", PolygonStamped, queue_size=1)
         self._publish_world()
-        for topic in ("/cmd_vel", "/jackal_velocity_controller/cmd_vel"):
+        for topic in (ros_names.CMD_VEL, ros_names.CMD_VEL_CONTROLLER):
             rospy.Subscriber(topic, Twist, self._on_cmd, queue_size=10, tcp_nodelay=True)
-        rospy.Service("/gazebo/pause_physics", Empty, self._on_pause)
-        rospy.Service("/gazebo/unpause_physics", Empty, self._on_unpause)
-        rospy.Service("/gazebo/reset_world", Empty, self._on_reset_world)
-        rospy.Service("/gazebo/set_model_state", msgs.SetModelState, self._on_set_model_state)
-        rospy.Service("/gazebo/get_model_state", msgs.GetModelState, self._on_get_model_state)
+        rospy.Service(ros_names.PAUSE_PHYSICS, Empty, self._on_pause)
+        rospy.Service(ros_names.UNPAUSE_PHYSICS, Empty, self._on_unpause)
+        rospy.Service(ros_names.RESET_WORLD, Empty, self._on_reset_world)
+        rospy.Service(ros_names.SET_MODEL_STATE, msgs.SetModelState, self._on_set_model_state)
+        rospy.Service(ros_names.GET_MODEL_STATE, msgs.GetModelState, self._on_get_model_state)
         rospy.Service("~load_world", Trigger, self._on_load_world)
         rospy.on_shutdown(self._wake)
 
@@ -266,7 +267,7 @@ class SimNode:
         response = msgs.SetModelState._response_class
         if state.model_name != MODEL_NAME:
             return response(False, f"SetModelState: model [{state.model_name}] does not exist")
-        if state.reference_frame not in ("", "world", "map", "odom"):
+        if state.reference_frame not in ("", "world", "map", ros_names.ODOM_FRAME):
             return response(False, f"SetModelState: expected reference_frame world, got "
                             f"[{state.reference_frame}]")
         try:

@@ -30,10 +30,9 @@ from ros_jackal_ext.sim.geometry import Bounds, Pose2D, World
 if TYPE_CHECKING:  # lidar pulls in numba; drawing does not need it
     from ros_jackal_ext.sim.lidar import LidarConfig
 
-__all__ = ["FrameRenderer", "ScanView", "draw_world", "footprint_corners", "render_rgb",
-           "render_sheet", "render_world", "scan_points"]
+__all__ = ["FrameRenderer", "ScanView", "draw_world", "render_rgb", "render_sheet",
+           "render_world", "scan_points"]
 
-FOOTPRINT = (0.508, 0.43)  # m, Jackal length x width
 _BOX_COLOR, _CYL_COLOR, _DYN_COLOR = "#6b6b6b", "#3b6fb6", "#c98a2b"
 
 
@@ -80,12 +79,20 @@ def draw_world(ax: Axes, world: World, *, margin: float = 0.5, show_bounds: bool
     ax.set_aspect("equal")
 
 
-def footprint_corners(pose: Pose2D, footprint: tuple[float, float] = FOOTPRINT) -> np.ndarray:
-    """(4, 2) corners of the robot's rectangle at ``pose``, counter-clockwise."""
-    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
-    hx, hy = footprint[0] / 2, footprint[1] / 2
-    local = np.array([(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)])
-    return local @ np.array([[c, s], [-s, c]]) + (pose.x, pose.y)
+def _robot_corners(pose: Pose2D, footprint: tuple[float, float] | None) -> np.ndarray:
+    """(4, 2) corners of the robot's rectangle at ``pose``: the simulator's own footprint.
+
+    ``footprint`` is (length, width) in metres; None is the simulated Jackal's
+    (``JackalConfig``), so a picture shows exactly the rectangle that collides.
+    """
+    # numba-backed modules: imported only when a robot is drawn, so drawing a world stays light
+    from ros_jackal_ext.sim.collision import footprint_corners
+    from ros_jackal_ext.sim.kinematics import JackalConfig
+
+    if footprint is None:
+        robot = JackalConfig()
+        return footprint_corners(pose, robot.half_length, robot.half_width)
+    return footprint_corners(pose, 0.5 * footprint[0], 0.5 * footprint[1])
 
 
 def scan_points(pose: Pose2D, scan: ScanView) -> tuple[np.ndarray, np.ndarray]:
@@ -100,7 +107,7 @@ def scan_points(pose: Pose2D, scan: ScanView) -> tuple[np.ndarray, np.ndarray]:
 
 
 def render_world(world: World, path: str | Path | None = None, *, pose: Pose2D | None = None,
-                 footprint: tuple[float, float] = FOOTPRINT, scan: ScanView | None = None,
+                 footprint: tuple[float, float] | None = None, scan: ScanView | None = None,
                  trajectory: Sequence[tuple[float, float]] | np.ndarray | None = None,
                  goal: tuple[float, float] | None = None,
                  start: tuple[float, float] | None = None, title: str | None = None,
@@ -127,7 +134,7 @@ def render_world(world: World, path: str | Path | None = None, *, pose: Pose2D |
         ax.plot(*goal, marker="*", color="gold", markeredgecolor="k", markersize=14,
                 label="goal")
     if pose is not None:
-        ax.add_patch(Polygon(footprint_corners(pose, footprint), closed=True,
+        ax.add_patch(Polygon(_robot_corners(pose, footprint), closed=True,
                              facecolor="tab:orange", edgecolor="k", linewidth=0.8))
         ax.arrow(pose.x, pose.y, 0.5 * math.cos(pose.yaw), 0.5 * math.sin(pose.yaw),
                  width=0.03, color="k", length_includes_head=True)
@@ -177,7 +184,7 @@ class FrameRenderer:
     def frame(self, pose: Pose2D | None = None, *, scan: ScanView | None = None,
               goal: tuple[float, float] | None = None,
               trajectory: np.ndarray | None = None,
-              footprint: tuple[float, float] = FOOTPRINT) -> np.ndarray:
+              footprint: tuple[float, float] | None = None) -> np.ndarray:
         """One uint8 (H, W, 3) frame."""
         img = self.background.copy()
         shape = img.shape[:2]
@@ -197,7 +204,7 @@ class FrameRenderer:
             rr, cc = disk((r[0], c[0]), max(3.0, 0.2 * self._scale), shape=shape)
             img[rr, cc] = (240, 190, 0)
         if pose is not None:
-            r, c = self.to_pixels(footprint_corners(pose, footprint))
+            r, c = self.to_pixels(_robot_corners(pose, footprint))
             rr, cc = polygon(r, c, shape=shape)
             img[rr, cc] = (240, 130, 20)
             tip = np.array([pose.x + 0.4 * math.cos(pose.yaw), pose.y + 0.4 * math.sin(pose.yaw)])

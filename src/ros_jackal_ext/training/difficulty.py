@@ -7,24 +7,29 @@ obstacles grown by the robot's circumscribed radius) to the straight line measur
 per task. Clutter is the other difficulty: a dense cylinder field needs almost no detour but many
 tight passes, so the share of a 1 m band around the shortest path covered by obstacles is measured
 too. Reading per-world training success against both explains which worlds hold a run back.
+
+It lives with training because its inputs do: a run config's worlds and task settings, and the
+run's TensorBoard log. It borrows the evaluation's visibility graph (``evaluation.optimal``);
+``evaluation`` itself imports nothing from ``training``. ``ros_jackal_ext difficulty`` is
+registered here (:func:`add_parser`).
 """
 
 from __future__ import annotations
 
+import argparse
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
-import shapely
 
 from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.envs.env_config import EnvConfig
-from ros_jackal_ext.envs.tasks import RandomTask
-from ros_jackal_ext.evaluation.optimal import VisibilityGraph, grown_obstacles
+from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.sim.geometry import World
 
-__all__ = ["WorldDifficulty", "plot_difficulty", "world_difficulty"]
+__all__ = ["WorldDifficulty", "add_parser", "plot_difficulty", "world_difficulty"]
 
 DETOUR_THRESHOLD = 1.05
 """A task counts as blocked when its shortest path is 5 % longer than the straight line (grazing a
@@ -56,6 +61,12 @@ def world_difficulty(world: World, config: EnvConfig, tasks: int, seed: int) -> 
     The sampler is the env's (same distance range, clearance and path check), so the numbers
     describe exactly the tasks training draws from this world.
     """
+    # heavy (scipy, numba, shapely): imported when measuring, so the CLI's --help stays fast
+    import shapely
+
+    from ros_jackal_ext.envs.tasks import RandomTask
+    from ros_jackal_ext.evaluation.optimal import VisibilityGraph, grown_obstacles
+
     sampler = RandomTask(world, min_distance=config.task_min_distance,
                          max_distance=config.task_max_distance, clearance=config.task_clearance,
                          path_radius=config.task_path_radius, max_tries=config.task_max_tries)
@@ -104,3 +115,60 @@ def plot_difficulty(rows: Sequence[WorldDifficulty], success: Mapping[str, float
     atomic_savefig(fig, out, format="png", dpi=120)
     plt.close(fig)
     return out
+
+
+def add_parser(subparsers: Any) -> None:
+    """Register ``difficulty``."""
+    p = subparsers.add_parser("difficulty", help="detour of each world's randomized tasks, "
+                                                 "optionally against training success")
+    p.add_argument("worlds", nargs="*", help="worlds (default: the --config's env.worlds)")
+    p.add_argument("--config", type=Path, default=None,
+                   help="run config whose env.kwargs define the task (default: env defaults)")
+    p.add_argument("--tasks", type=int, default=200, help="tasks sampled per world (default 200)")
+    p.add_argument("--seed", type=int, default=0, help="sampling seed (default 0)")
+    p.add_argument("--logdir", type=Path, default=None,
+                   help="training log: add each world's success (mean of its last 5 logs)")
+    p.add_argument("-o", "--output", type=Path, default=None,
+                   help="PNG of success against detour (needs --logdir)")
+    p.set_defaults(func=_difficulty)
+
+
+def _difficulty(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.envs.env_config import env_config
+    from ros_jackal_ext.paths import resolve_world
+    from ros_jackal_ext.sim.sdf import load_world
+    from ros_jackal_ext.training.config import load_run_config
+    from ros_jackal_ext.training.curves import load_scalars
+    from ros_jackal_ext.training.tensorboard import world_tag
+
+    if args.tasks < 1:
+        msg = f"expected an integer >= 1, got {args.tasks}"
+        raise ConfigError(msg, where="difficulty", field="--tasks")
+    if args.output is not None and args.logdir is None:
+        msg = "expected --logdir with --output (the figure plots training success)"
+        raise ConfigError(msg, where="difficulty", field="--output")
+    run = load_run_config(args.config) if args.config else None
+    worlds = list(args.worlds) or (list(run.env.worlds) if run else [])
+    if not worlds:
+        msg = "expected WORLD arguments or a --config with env.worlds, got neither"
+        raise ConfigError(msg, where="difficulty", field="worlds")
+    kwargs = {k: v for k, v in (run.env.kwargs if run else {}).items() if k.startswith("task_")}
+    config = env_config(kwargs, where=str(args.config or "difficulty"))
+    tags = {name: f"{world_tag(name)}/Success" for name in worlds}
+    logged = load_scalars(args.logdir, list(tags.values())) if args.logdir else {}
+    rows, success = [], {}
+    print(f"{'world':<16}{'detour mean':>12}{'detour p90':>12}{'blocked':>9}{'clutter':>9}"
+          + (f"{'success':>9}" if args.logdir else ""))
+    for name in worlds:
+        world = load_world(resolve_world(name))
+        row = world_difficulty(world, config, args.tasks, args.seed)
+        rows.append(row)
+        line = (f"{row.world:<16}{row.detour_mean:>12.3f}{row.detour_p90:>12.3f}"
+                f"{row.blocked:>9.2f}{row.clutter:>9.3f}")
+        if args.logdir:
+            success[row.world] = float(logged[tags[name]][1][-5:].mean())
+            line += f"{success[row.world]:>9.2f}"
+        print(line)
+    if args.output is not None:
+        print(f"-> {plot_difficulty(rows, success, args.output)}")
+    return 0

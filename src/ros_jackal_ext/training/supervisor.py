@@ -24,6 +24,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
+from ros_jackal_ext.processes import die_with_parent as _die_with_parent
 from ros_jackal_ext.training.learner import progress_path
 
 __all__ = ["Supervisor"]
@@ -33,15 +34,6 @@ STOP_GRACE_S = 120.0
 MAX_IDENTICAL_CRASHES = 5
 """Consecutive crashes of one actor with the same exit code and last log line, with no episode
 written in between, after which the supervisor gives up on the run."""
-
-
-def _die_with_parent() -> None:  # runs in the child between fork and exec
-    try:
-        import ctypes
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except OSError:  # not glibc Linux: rely on the supervisor's own shutdown
-        pass
 
 
 class Supervisor:
