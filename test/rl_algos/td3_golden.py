@@ -54,7 +54,7 @@ def parameters(td3: TD3) -> dict[str, torch.Tensor]:
 def run_updates(bf16: bool) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
     """(parameter changes after UPDATES updates, per-update info scalars) for one precision."""
     torch.set_num_threads(1)
-    td3 = TD3(TD3Config(bf16=bf16, seed=14))
+    td3 = TD3(TD3Config(bf16=bf16, seed=14, device="cpu"))
     before = parameters(td3)
     batch = fixed_batch()
     infos = {key: [] for key in INFO_KEYS}

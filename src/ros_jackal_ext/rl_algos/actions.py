@@ -8,7 +8,18 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["scale_action", "unscale_action"]
+__all__ = ["explore", "scale_action", "unscale_action"]
+
+
+def explore(action: np.ndarray, noise_std: float, rng: np.random.Generator) -> np.ndarray:
+    """Exploration: pi(s) + N(0, noise_std) per component, clipped to [-1, 1] (float32).
+
+    The noise is really added (ros_jackal's actor computes it, then returns the noiseless
+    action). Rollout actors and :meth:`TD3.act` both call this, so there is one definition.
+    """
+    if noise_std > 0.0:
+        action = action + rng.normal(0.0, noise_std, size=np.shape(action))
+    return np.clip(action, -1.0, 1.0).astype(np.float32)
 
 
 def scale_action(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:

@@ -132,7 +132,7 @@ class Actor(nn.Module):
         flat = self.sizes.flat_obs_dim
         x = torch.as_tensor(np.asarray(obs, dtype=np.float32)).reshape(-1, flat)
         with torch.inference_mode():
-            action = self(x).numpy()  # [batch, action_dim]
+            action = self(x.to(self.out.weight.device)).cpu().numpy()  # [batch, action_dim]
         return action[0] if x.shape[0] == 1 and np.ndim(obs) < 3 else action
 
 

@@ -99,7 +99,7 @@ def save_policy(path: str | Path, actor: Actor, action_low: Sequence[float],
     meta = {"format": POLICY_FORMAT, "sizes": to_dict(actor.sizes),
             "action_low": [float(v) for v in action_low],
             "action_high": [float(v) for v in action_high]}
-    tensors = {k: v.detach().contiguous() for k, v in actor.state_dict().items()}
+    tensors = {k: v.detach().cpu().contiguous() for k, v in actor.state_dict().items()}
     data = safetensors.torch.save(tensors, metadata={_META_KEY: json.dumps(meta)})
     atomic_write_bytes(path, data)
 

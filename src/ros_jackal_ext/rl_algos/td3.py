@@ -9,6 +9,7 @@ named tensor per line of Algorithm 1. Everything here works with actions in [-1,
 from __future__ import annotations
 
 import copy
+import logging
 from dataclasses import dataclass
 from typing import Any
 
@@ -17,11 +18,15 @@ import torch
 from torch import nn
 
 from ros_jackal_ext.config import from_dict, spec, to_dict
+from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos import serialize
+from ros_jackal_ext.rl_algos.actions import explore
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes, TwinCritic
 from ros_jackal_ext.rl_algos.replay import Batch
 
-__all__ = ["TD3", "TD3Config", "soft_update"]
+__all__ = ["TD3", "TD3Config", "resolve_device", "soft_update"]
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,10 @@ class TD3Config:
     Losses, Adam and targets stay fp32."""
     seed: int = spec(0, low=0)
     """Seed of the network initialisation and the target-noise generator."""
+    device: str = spec("auto", choices=("auto", "cpu", "cuda"))
+    """Where the learner's updates run: cuda, cpu, or auto (cuda when a GPU is visible).
+
+    Rollout actors always run on the CPU; published weights are CPU tensors either way."""
 
     @property
     def sizes(self) -> NetSizes:
@@ -95,6 +104,19 @@ class TD3Config:
             self.exploration_noise_end - self.exploration_noise_start)
 
 
+def resolve_device(name: str) -> torch.device:
+    """``td3.device`` -> a torch device; cuda without a GPU is an error naming the key."""
+    available = torch.cuda.is_available()
+    if name == "cuda" and not available:
+        msg = "expected a visible CUDA GPU for 'cuda', got none (use 'cpu' or 'auto')"
+        raise ConfigError(msg, where="td3", field="td3.device")
+    if name == "auto":
+        name = "cuda" if available else "cpu"
+        if not available:
+            log.info("td3.device auto: no CUDA GPU visible, the learner runs on the CPU")
+    return torch.device(name)
+
+
 @torch.no_grad()
 def soft_update(target: nn.Module, source: nn.Module, tau: float) -> None:
     """Polyak averaging, target <- tau * source + (1 - tau) * target (eqs 2.9, 2.11)."""
@@ -108,28 +130,23 @@ class TD3:
 
     def __init__(self, config: TD3Config) -> None:
         self.config = config
+        self.device = resolve_device(config.device)
         with torch.random.fork_rng(devices=[]):  # seed the initialisation, not the process
-            torch.manual_seed(config.seed)
-            self.actor = Actor(config.sizes)
-            self.critic = TwinCritic(config.sizes)
+            torch.manual_seed(config.seed)  # on the CPU, so every device starts from one init
+            self.actor = Actor(config.sizes).to(self.device)
+            self.critic = TwinCritic(config.sizes).to(self.device)
         self.actor_target = copy.deepcopy(self.actor).requires_grad_(False)  # eq 2.7
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)  # eq 2.10
         self.actor_optimizer = torch.optim.Adam(self.actor.parameters(), lr=config.actor_lr,
                                                 fused=True)
         self.critic_optimizer = torch.optim.Adam(self.critic.parameters(), lr=config.critic_lr,
                                                  fused=True)
-        self.generator = torch.Generator().manual_seed(config.seed)  # target-noise draws
+        self.generator = torch.Generator(self.device).manual_seed(config.seed)  # target noise
         self.num_updates = 0
 
     def act(self, obs: np.ndarray, noise_std: float, rng: np.random.Generator) -> np.ndarray:
-        """pi(s) + N(0, noise_std), clipped to [-1, 1]; [action_dim] or [batch, action_dim].
-
-        The noise is really added (ros_jackal main computes it, then returns the noiseless action).
-        """
-        action = self.actor.infer(obs)  # [action_dim] or [batch, action_dim]
-        if noise_std > 0.0:
-            action = action + rng.normal(0.0, noise_std, size=action.shape)
-        return np.clip(action, -1.0, 1.0).astype(np.float32)
+        """pi(s) + N(0, noise_std), clipped to [-1, 1]; [action_dim] or [batch, action_dim]."""
+        return explore(self.actor.infer(obs), noise_std, rng)
 
     def update(self, batch: Batch, *, log: bool = True) -> dict[str, float]:
         """One critic update, and every ``policy_freq``-th call an actor and target update.
@@ -143,12 +160,14 @@ class TD3:
             update also Actor_loss, Actor_grad_norm (empty when ``log`` is False).
         """
         cfg = self.config
-        autocast = torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16)
+        if self.device.type != "cpu":  # sampled on the CPU; one copy of the batch per update
+            batch = Batch(*(t.to(self.device, non_blocking=True) for t in batch))
+        autocast = torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=cfg.bf16)
         self.num_updates += 1
         with torch.no_grad():
             # eq 2.8: target policy smoothing, noise clipped to [-c, c] and the action to [-1, 1]
-            target_noise = (torch.randn(batch.actions.shape, generator=self.generator)
-                            * cfg.policy_noise).clamp(-cfg.noise_clip, cfg.noise_clip)
+            noise = torch.randn(batch.actions.shape, generator=self.generator, device=self.device)
+            target_noise = (noise * cfg.policy_noise).clamp(-cfg.noise_clip, cfg.noise_clip)
             # Output layers run in fp32 even under autocast (nets.py), so every tensor from here
             # on (targets, losses) is fp32.
             with autocast:
@@ -193,8 +212,8 @@ class TD3:
     # --- weight shipping and checkpoints (tensors for safetensors, metadata as JSON) ---
 
     def actor_tensors(self) -> dict[str, torch.Tensor]:
-        """The actor's weights, contiguous and detached, for shipping to rollout actors."""
-        return {k: v.detach().contiguous() for k, v in self.actor.state_dict().items()}
+        """The actor's weights as contiguous CPU tensors, for shipping to rollout actors."""
+        return {k: v.detach().cpu().contiguous() for k, v in self.actor.state_dict().items()}
 
     def load_actor_tensors(self, tensors: dict[str, torch.Tensor]) -> None:
         """Load weights produced by :meth:`actor_tensors` (strict: names and shapes must match)."""
@@ -205,12 +224,13 @@ class TD3:
         tensors: dict[str, torch.Tensor] = {}
         meta: dict[str, Any] = {"config": to_dict(self.config), "num_updates": self.num_updates}
         for name, module in self._modules().items():
-            tensors.update({f"{name}.{k}": v.detach().contiguous()
+            tensors.update({f"{name}.{k}": v.detach().cpu().contiguous()
                             for k, v in module.state_dict().items()})
         for name, opt in self._optimizers().items():
             opt_tensors, meta[name] = serialize.flatten_optimizer(opt)
-            tensors.update({f"{name}.{k}": v for k, v in opt_tensors.items()})
+            tensors.update({f"{name}.{k}": v.cpu() for k, v in opt_tensors.items()})
         tensors["generator"] = self.generator.get_state()
+        meta["generator_device"] = self.device.type
         return tensors, meta
 
     def load_state_tensors(self, tensors: dict[str, torch.Tensor], meta: dict[str, Any]) -> None:
@@ -227,7 +247,12 @@ class TD3:
                         (self.critic_optimizer, self.config.critic_lr)):
             for group in opt.param_groups:  # this run's config wins over the checkpoint's
                 group["lr"] = lr
-        self.generator.set_state(tensors["generator"])
+        if meta.get("generator_device", "cpu") == self.device.type:
+            self.generator.set_state(tensors["generator"])
+        else:  # a CPU run resumed on a GPU (or back): the noise stream restarts, seeded
+            log.warning("checkpoint's target-noise generator is a %s one; reseeding it on %s",
+                        meta.get("generator_device", "cpu"), self.device.type)
+            self.generator.manual_seed(self.config.seed + int(meta["num_updates"]))
         self.num_updates = int(meta["num_updates"])
 
     def _modules(self) -> dict[str, nn.Module]:

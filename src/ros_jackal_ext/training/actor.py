@@ -223,7 +223,7 @@ def _rollout(env: Any, policy: Any, world: str, noise: float, actor_id: int, seq
              run_id: str, version: int, seed: int, should_stop: Callable[[], bool]
              ) -> Episode | None:
     """One episode with pi(s) + N(0, noise) in [-1, 1]; None if stopped midway."""
-    from ros_jackal_ext.rl_algos.actions import scale_action
+    from ros_jackal_ext.rl_algos.actions import explore, scale_action
 
     rng = np.random.default_rng(seed)
     obs, _ = env.reset(seed=seed, options={"world": world})
@@ -234,10 +234,7 @@ def _rollout(env: Any, policy: Any, world: str, noise: float, actor_id: int, seq
     while not (terminated or truncated):
         if should_stop():
             return None
-        action = policy.normalized(observations[-1])
-        if noise > 0.0:
-            action = action + rng.normal(0.0, noise, size=action.shape)
-        action = np.clip(action, -1.0, 1.0).astype(np.float32)
+        action = explore(policy.normalized(observations[-1]), noise, rng)
         obs, reward, terminated, truncated, info = env.step(
             scale_action(action, policy.action_low, policy.action_high))
         observations.append(np.asarray(obs, dtype=np.float32))

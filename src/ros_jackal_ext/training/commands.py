@@ -19,7 +19,7 @@ def add_parser(subparsers: Any) -> None:
         description="Start the learner and N actors on this machine and supervise them.")
     train.add_argument("--config", required=True, type=Path, help="run config YAML")
     train.add_argument("--buffer", type=Path, default=None,
-                       help="buffer directory (default runs/<config name>/buffer)")
+                       help="buffer directory (default runs/<config name>/seed_<N>/buffer)")
     _add_learner_options(train)
     train.set_defaults(func=_train)
 
@@ -53,7 +53,11 @@ def _add_learner_options(parser: argparse.ArgumentParser) -> None:
                         help="actors: the processes train starts, and the ones a lockstep "
                              "learner waits for (default: the config's actors.num_actors)")
     parser.add_argument("--logdir", type=Path, default=None,
-                        help="TensorBoard + checkpoint directory (default runs/<config name>/logs)")
+                        help="TensorBoard + checkpoint directory "
+                             "(default runs/<config name>/seed_<N>/logs)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="set env.seed and td3.seed (default: the config's td3.seed); "
+                             "each seed gets its own default run folder")
     parser.add_argument("--max-steps", type=int, default=None,
                         help="override training.max_steps")
     group = parser.add_mutually_exclusive_group()
@@ -63,8 +67,9 @@ def _add_learner_options(parser: argparse.ArgumentParser) -> None:
                        help="fine-tune from a checkpoint directory or an actor file")
 
 
-def _default_dir(config: Path, given: Path | None, leaf: str) -> Path:
-    return given if given is not None else Path("runs") / config.stem / leaf
+def _default_dir(config: Path, given: Path | None, leaf: str, seed: int) -> Path:
+    """``runs/<config name>/seed_<N>/<leaf>`` unless given: seeds never overwrite each other."""
+    return given if given is not None else Path("runs") / config.stem / f"seed_{seed}" / leaf
 
 
 class _StopFlag:
@@ -94,9 +99,9 @@ def _learner(args: argparse.Namespace) -> int:
 
     _setup_logging()
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
-                                                         num_actors=args.actors)
+                                                         num_actors=args.actors, seed=args.seed)
     check_worlds(config, where=args.config)
-    logdir = _default_dir(args.config, args.logdir, "logs")
+    logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
     flag = _StopFlag()
     with storage_errors(args.buffer):  # ENOSPC/EROFS: one line that says what to do
         learner = Learner(config, args.buffer, logdir, resume=args.resume,
@@ -133,10 +138,10 @@ def _train(args: argparse.Namespace) -> int:
     from ros_jackal_ext.training.supervisor import Supervisor
 
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
-                                                         num_actors=args.actors)
+                                                         num_actors=args.actors, seed=args.seed)
     check_worlds(config, where=args.config)  # a bad world would crash-loop every actor
-    buffer = _default_dir(args.config, args.buffer, "buffer")
-    logdir = _default_dir(args.config, args.logdir, "logs")
+    buffer = _default_dir(args.config, args.buffer, "buffer", config.seed)
+    logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
     if args.resume:  # the last finish's stop.json would make the new actors exit at once
         BufferDir(buffer).clear_stop()
     existing = None if args.resume else BufferDir(buffer).run_id()
@@ -149,6 +154,8 @@ def _train(args: argparse.Namespace) -> int:
         learner_args += ["--max-steps", str(args.max_steps)]
     if args.actors is not None:
         learner_args += ["--actors", str(args.actors)]
+    if args.seed is not None:
+        learner_args += ["--seed", str(args.seed)]
     if args.resume:
         learner_args.append("--resume")
     if args.init_from is not None:
@@ -174,7 +181,25 @@ def _train(args: argparse.Namespace) -> int:
                                 f"updates {progress['updates']} [{progress['phase']}]",
                                 refresh=False)
 
-        return Supervisor(learner_args, buffer, logdir, num_actors).run(progress=show)
+        status = Supervisor(learner_args, buffer, logdir, num_actors).run(progress=show)
+    _print_thresholds(logdir)
+    return status
+
+
+def _print_thresholds(logdir: Path) -> None:
+    """The last lines of ``train``: when the success window first crossed each level."""
+    import json
+
+    from ros_jackal_ext.training.learner import progress_path
+
+    try:
+        thresholds = json.loads(progress_path(logdir).read_text())["thresholds"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return  # no progress file (the learner never started): the supervisor said why
+    for level, reached in thresholds.items():
+        text = (f"{reached['env_steps']} env steps, {reached['wall_s'] / 60:.1f} min"
+                if reached else "not reached")
+        print(f"train: success >= {float(level):.0%}: {text}", file=sys.stderr)
 
 
 def _plot_curves(args: argparse.Namespace) -> int:

@@ -105,15 +105,26 @@ class RunConfig:
         data: dict[str, Any] = to_dict(self)
         return data
 
-    def with_overrides(self, *, max_steps: int | None = None,
-                       num_actors: int | None = None) -> RunConfig:
-        """A copy with the CLI's --max-steps and --actors applied (None: keep the config's)."""
+    def with_overrides(self, *, max_steps: int | None = None, num_actors: int | None = None,
+                       seed: int | None = None) -> RunConfig:
+        """A copy with the CLI's --max-steps, --actors and --seed applied (None: keep).
+
+        ``seed`` sets both ``env.seed`` (worlds, tasks, exploration) and ``td3.seed``
+        (initialisation, replay sampling, target noise), so one number names a whole run.
+        """
         data = self.to_dict()
         if max_steps is not None:
             data["training"]["max_steps"] = max_steps
         if num_actors is not None:
             data["actors"]["num_actors"] = num_actors
-        return run_config_from_dict(data, where="--max-steps/--actors")
+        if seed is not None:
+            data["env"]["seed"] = data["td3"]["seed"] = seed
+        return run_config_from_dict(data, where="--max-steps/--actors/--seed")
+
+    @property
+    def seed(self) -> int:
+        """The run's seed as ``train --seed`` sets it (td3.seed; env.seed is set alongside)."""
+        return self.td3.seed
 
 
 def run_config_from_dict(data: dict[str, Any], *, where: str | Path) -> RunConfig:
