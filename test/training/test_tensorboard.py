@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -78,5 +79,50 @@ def test_plot_curves_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> 
     _fake_run(tmp_path / "run", 0)
     assert main(["plot-curves", str(tmp_path / "run"), "-o", str(tmp_path / "x.png")]) == 0
     out = capsys.readouterr().out
-    assert "success >= 0.9: 90000 steps" in out
+    assert "| run | 90% | 90.0 ± 0.0k (1/1) | - (0/1) |" in out  # no wall time logged
+    assert "| run | 95% | 100.0 ± 0.0k (1/1) |" in out
     assert (tmp_path / "x.png").is_file()
+
+
+def _seed_run(logdir: Path, rise_at: int, *, wall_per_step: float, recorded: bool) -> None:
+    """A fake run with train/Wall_time, and (if recorded) the learner's progress.json."""
+    logger = TrainLogger(logdir)
+    for step in range(0, 200_001, 10_000):
+        success = min(1.0, max(0.0, (step - rise_at) / 100_000))
+        logger.log(step, {"train/Success": success, "train/Collision": 1.0 - success,
+                          "train/Wall_time": step * wall_per_step})
+    logger.close()
+    if recorded:
+        at = rise_at + 90_000
+        (logdir / "progress.json").write_text(json.dumps({"thresholds": {
+            "0.5": {"env_steps": rise_at + 50_000, "wall_s": 1.0}, "0.8": None,
+            "0.9": {"env_steps": at, "wall_s": at * wall_per_step}, "0.95": None}}))
+
+
+def test_seeds_of_one_config_form_one_group_with_mean_and_sd(tmp_path: Path) -> None:
+    from ros_jackal_ext.training.curves import group_runs, run_label, threshold_rows
+
+    for seed, rise in ((1, 0), (2, 20_000), (3, 40_000)):
+        _seed_run(tmp_path / "fast" / f"seed_{seed}" / "logs", rise, wall_per_step=0.01,
+                  recorded=True)
+    _seed_run(tmp_path / "thesis" / "seed_14" / "logs", 50_000, wall_per_step=0.02,
+              recorded=False)
+    assert run_label(tmp_path / "fast" / "seed_2" / "logs") == "fast"
+    groups = group_runs([tmp_path / "fast", tmp_path / "thesis" / "seed_14" / "logs"])
+    assert [(g.label, len(g.logdirs)) for g in groups] == [("fast", 3), ("thesis", 1)]
+    assert [p.parent.name for p in groups[0].logdirs] == ["seed_1", "seed_2", "seed_3"]
+    rows = {(r["config"], r["success"]): r for r in threshold_rows(groups)}
+    # recorded crossings at 90k, 110k, 130k steps: mean 110k, sample SD 20k; wall 0.01 s/step
+    assert rows["fast", "90%"]["steps"] == "110.0 ± 20.0k (3/3)"
+    assert rows["fast", "90%"]["min"] == "18.3 ± 3.3 (3/3)"
+    assert rows["fast", "80%"]["steps"] == "- (0/3)"
+    # the unrecorded run is read off its curve, wall time from train/Wall_time
+    assert rows["thesis", "90%"]["steps"] == "140.0 ± 0.0k (1/1)"
+    assert rows["thesis", "90%"]["min"] == "46.7 ± 0.0 (1/1)"
+    out = plot_curves([tmp_path / "fast", tmp_path / "thesis"], tmp_path / "g.png",
+                      axes=("steps", "wall"))
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(ConfigError, match="--labels: expected 2 labels"):
+        group_runs([tmp_path / "fast", tmp_path / "thesis"], ["one"])
+    with pytest.raises(ConfigError, match="--x"):
+        plot_curves([tmp_path / "fast"], tmp_path / "h.png", axes=("time",))

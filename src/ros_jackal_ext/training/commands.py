@@ -40,9 +40,14 @@ def add_parser(subparsers: Any) -> None:
 
     curves = subparsers.add_parser("plot-curves", help="success/collision curves from TB logs",
                                    description="Plot train/Success and train/Collision of runs.")
-    curves.add_argument("logdirs", nargs="+", type=Path, metavar="LOGDIR")
+    curves.add_argument("logdirs", nargs="+", type=Path, metavar="LOGDIR",
+                        help="run logdirs, or runs/<config> folders (all their seed_* runs); "
+                             "runs of one config are drawn as one mean +- SD band")
     curves.add_argument("-o", "--output", type=Path, default=Path("curves.png"))
-    curves.add_argument("--labels", nargs="+", default=None)
+    curves.add_argument("--labels", nargs="+", default=None,
+                        help="one legend entry per config group (default: config names)")
+    curves.add_argument("--x", choices=("steps", "wall", "both"), default="steps",
+                        help="x axis: env steps, wall time (train/Wall_time), or both rows")
     curves.add_argument("--threshold", type=float, default=0.9,
                         help="success level to mark and report (default 0.9)")
     curves.set_defaults(func=_plot_curves)
@@ -203,12 +208,15 @@ def _print_thresholds(logdir: Path) -> None:
 
 
 def _plot_curves(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.training.curves import plot_curves, steps_to_reach
+    from ros_jackal_ext.training.curves import group_runs, plot_curves, threshold_rows
 
-    out = plot_curves(args.logdirs, args.output, args.labels, threshold=args.threshold)
-    for logdir in args.logdirs:
-        reached = steps_to_reach(logdir, args.threshold)
-        text = f"{reached} steps" if reached is not None else "not reached"
-        print(f"{logdir}: success >= {args.threshold:g}: {text}")
+    axes = ("steps", "wall") if args.x == "both" else (args.x,)
+    out = plot_curves(args.logdirs, args.output, args.labels, threshold=args.threshold,
+                      axes=axes)
+    rows = threshold_rows(group_runs(args.logdirs, args.labels))
+    if rows:
+        print("| config | success | env steps | wall time (min) |\n|---|---|---|---|")
+        for row in rows:
+            print(f"| {row['config']} | {row['success']} | {row['steps']} | {row['min']} |")
     print(f"wrote {out}")
     return 0

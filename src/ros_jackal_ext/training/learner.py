@@ -319,6 +319,7 @@ class Learner:
         scalars = {**self.stats.scalars(), **{f"train/{k}": v for k, v in losses.items()}}
         scalars.update({"train/fps": fps, "train/n_episode": float(self.stats.episodes),
                         "train/Steps": float(self.env_steps),
+                        "train/Wall_time": time.monotonic() - self._started,
                         "train/Exploration_noise": self._exploration_noise(),
                         "train/Quarantined": float(self.ingestor.quarantined)})
         self.logger.log(self.env_steps, scalars)

@@ -9,7 +9,9 @@ Tags (x axis: env steps), as upstream's train.py writes them:
 * ``<world file>/Success`` and the other episode tags per world, e.g. ``world_3.world/Success``,
   over the last 20 episodes of that world.
 
-Plus ``train/Distance`` (metres driven), which upstream did not have.
+Plus ``train/Distance`` (metres driven) and ``train/Wall_time`` (seconds of training, the gaps
+between resumed parts left out, so curves against wall time are honest), which upstream did not
+have.
 """
 
 from __future__ import annotations
