@@ -6,6 +6,7 @@ they are *deselected* (reported as such), never skipped-as-passed; the behaviour
 also covered by the small worlds under test/data/, so a fresh clone tests them anyway.
 """
 
+import os
 from pathlib import Path
 
 import pytest
@@ -14,8 +15,9 @@ import torch
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
 from ros_jackal_ext.rl_algos.serialize import save_policy
 
-SHARED = Path(__file__).resolve().parents[2] / "shared"
-"""../shared beside the repository."""
+SHARED = Path(os.environ.get("ROS_JACKAL_EXT_SHARED")
+              or Path(__file__).resolve().parents[2] / "shared")
+"""../shared beside the repository (ROS_JACKAL_EXT_SHARED overrides it, for the marker's test)."""
 REFERENCE_WORLDS = SHARED / "reference_worlds"
 
 

@@ -10,8 +10,8 @@ from ros_jackal_ext.sim.geometry import Box, Cylinder, World
 from ros_jackal_ext.sim.sdf import load_world, save_world, world_to_sdf
 
 REFERENCE = Path(__file__).resolve().parents[3] / "shared" / "reference_worlds"  # ../shared
-# Tests reading REFERENCE carry the `shared` marker (deselected without ../shared, test/conftest.py);
-# test_sdf_fixtures.py covers the same behaviours on worlds under test/data/.
+# Tests reading REFERENCE carry the `shared` marker (deselected without ../shared, see
+# test/conftest.py); test_sdf_fixtures.py covers the same behaviours on worlds in test/data/.
 
 # extended_notes.md section 3: model totals including the 64-segment boundary
 EXTENDED_TOTALS = [120, 97, 84, 132, 133, 146, 126, 107, 118, 102, 104, 117, 96, 123, 107, 108, 76]

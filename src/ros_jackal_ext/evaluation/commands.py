@@ -1,4 +1,4 @@
-"""CLI subcommands of the evaluation area: score, evaluate, compare, analyze and difficulty.
+"""CLI subcommands of the evaluation area: score, evaluate, compare and analyze.
 
 Heavy imports (torch, matplotlib, rosbags) happen inside each command so ``--help`` stays fast.
 """

@@ -1,0 +1,128 @@
+"""The dependency rule of docs/architecture.md, checked on the code, and the doc's module list.
+
+Imports are read statically (``ast``), every ``import`` statement anywhere in a module, lazy ones
+inside functions included: a lazy import is still an arrow. What is resolved from a string at run
+time (the backend registry, ``importlib``) is not an import, by design.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "src" / "ros_jackal_ext"
+DOC = ROOT / "docs" / "architecture.md"
+
+BASE = {"errors", "config", "atomic", "files", "paths", "ros_names", "processes"}
+"""Top-level modules every layer may use: they import nothing but each other."""
+
+
+def _modules() -> dict[str, Path]:
+    """'sim.lidar' -> its file, for every module of the package."""
+    out = {}
+    for file in sorted(PACKAGE.rglob("*.py")):
+        parts = file.relative_to(PACKAGE).with_suffix("").parts
+        out[".".join(parts)] = file
+    return out
+
+
+def _imported(file: Path) -> set[str]:
+    """Every module name ``file`` imports (``from a import b`` gives a and a.b)."""
+    tree = ast.parse(file.read_text(encoding="utf-8"), filename=str(file))
+    found: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            found.add(node.module)
+            found.update(f"{node.module}.{alias.name}" for alias in node.names)
+    return found
+
+
+def _imports(file: Path) -> set[str]:
+    """The ros_jackal_ext modules ``file`` imports, as 'sim.lidar' (package prefix dropped)."""
+    return {n.removeprefix("ros_jackal_ext.") for n in _imported(file)
+            if n.startswith("ros_jackal_ext.")}
+
+
+def _third_party(file: Path) -> set[str]:
+    return {n.split(".")[0] for n in _imported(file)}
+
+
+def _area(module: str) -> str:
+    """'sim.lidar' -> 'sim'; a top-level module is its own area."""
+    return module.split(".")[0]
+
+
+MODULES = _modules()
+GRAPH = {name: _imports(file) for name, file in MODULES.items()}
+
+
+def _violations(areas: set[str], allowed: set[str]) -> list[str]:
+    return sorted(f"{module} imports {dep}" for module, deps in GRAPH.items()
+                  if _area(module) in areas for dep in deps
+                  if _area(dep) not in allowed | areas)
+
+
+def test_sim_imports_only_itself_and_the_base_modules():
+    assert _violations({"sim"}, BASE) == []
+
+
+def test_envs_sits_on_sim_and_has_no_static_import_of_ros():
+    assert _violations({"envs"}, BASE | {"sim"}) == []
+
+
+def test_bags_import_only_sim():
+    assert _violations({"bags"}, BASE | {"sim"}) == []
+
+
+def test_nothing_below_evaluation_imports_it():
+    below = {"sim", "envs", "rl_algos", "bags"} | BASE
+    assert sorted(f"{m} imports {d}" for m, deps in GRAPH.items() if _area(m) in below
+                  for d in deps if _area(d) == "evaluation") == []
+
+
+def test_the_base_modules_import_only_each_other():
+    assert _violations(BASE, set()) == []
+
+
+@pytest.mark.parametrize("area", ["sim", "envs", "rl_algos", "bags", "evaluation", "training"])
+def test_only_ros_imports_rospy(area):
+    ros_modules = {"rospy", "rosgraph", "roslaunch", "rospkg", "tf2_ros", "genpy"}
+    bad = sorted(m for m, file in MODULES.items() if _area(m) == area
+                 and _third_party(file) & ros_modules)
+    assert bad == []
+
+
+def _documented() -> set[str]:
+    """Module paths named in the doc's package tree (the first ```text block)."""
+    text = DOC.read_text(encoding="utf-8")
+    block = re.search(r"```text\n(.*?)```", text, re.S)
+    assert block, f"{DOC}: expected a ```text block with the package tree"
+    names: set[str] = set()
+    stack: list[tuple[int, str]] = []  # (indent, folder) of the folders the line is inside
+    for line in block.group(1).splitlines()[1:]:  # line 0: src/ros_jackal_ext/
+        if not line.strip():
+            continue
+        indent = len(line) - len(line.lstrip())
+        head = line.split()[0]
+        while stack and stack[-1][0] >= indent:
+            stack.pop()
+        if head.endswith("/"):
+            stack.append((indent, head.rstrip("/")))
+            continue
+        if head.endswith(".py") and head not in ("__init__.py", "__main__.py"):
+            folder = [f for _, f in stack]
+            names.add(".".join([*folder, head.removesuffix(".py")]))
+    return names
+
+
+def test_every_module_is_named_in_the_architecture_doc():
+    documented = _documented()
+    actual = {m for m in MODULES if not m.endswith("__init__") and not m.endswith("__main__")}
+    assert sorted(actual - documented) == [], f"modules missing from {DOC.name}"
+    assert sorted(documented - actual) == [], f"{DOC.name} names modules that do not exist"
