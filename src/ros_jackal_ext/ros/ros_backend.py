@@ -8,6 +8,8 @@ in-process one: the same ``Simulator.step`` on the same float commands (Twist fi
 Against Gazebo or a real-time sim node the first state at or after the target time is used.
 ``reset`` pauses, teleports with ``/gazebo/set_model_state`` (zero twist) and waits for the state
 the sim node publishes on a teleport (Gazebo publishes none while paused: not supported there).
+Every service call has the same ``timeout_s`` deadline (rospy's calls have none), so a hung or
+dead node raises SimulatorError naming the service instead of blocking ``env.step`` for good.
 
 Ground truth: the pose comes from ``/odometry/filtered``, which our sim node fills with the true
 pose; with ``pose_source="model_state"`` it comes from ``/gazebo/get_model_state`` (use that on
@@ -204,7 +206,8 @@ class RosBackend:
         running = rospy.get_param(f"{node}/world_path", None)
         if running is not None and Path(running) != path:
             rospy.set_param(f"{node}/world", str(path))
-            answer = self._call(rospy.ServiceProxy(f"{node}/load_world", Trigger), "load_world")
+            answer = self._call(rospy.ServiceProxy(f"{node}/load_world", Trigger), "load_world",
+                                timeout=max(self.options.timeout_s, self._startup_wait()))
             if not answer.success:
                 msg = f"expected the sim node to load it, got '{answer.message}'"
                 raise SimulatorError(msg, where=str(path), field="load_world")
@@ -295,12 +298,44 @@ class RosBackend:
                     raise self._error(msg)
                 self._latest.cv.wait(timeout=min(left, 0.1))
 
-    def _call(self, proxy: rospy.ServiceProxy, name: str, *args: Any) -> Any:
-        try:
-            return proxy(*args)
-        except (rospy.ServiceException, rospy.ROSException, OSError) as err:
-            msg = f"/gazebo/{name}: expected an answer, got {err}"
+    def _call(self, proxy: rospy.ServiceProxy, name: str, *args: Any,
+              timeout: float | None = None) -> Any:
+        """Call a service with a deadline (``timeout_s``); rospy's own call has none.
+
+        The call runs in a daemon thread; the caller waits on it in short slices. A node that is
+        hung (SIGSTOP, a deadlock) or gone raises SimulatorError naming the service within the
+        deadline; a persistent proxy is closed so that its blocked read ends and the next call
+        reconnects.
+        """
+        service = getattr(proxy, "resolved_name", None) or name
+        limit = self.options.timeout_s if timeout is None else timeout
+        outcome: dict[str, Any] = {}
+        done = threading.Event()
+
+        def call() -> None:
+            try:
+                outcome["answer"] = proxy(*args)
+            except BaseException as err:  # handed to the caller's thread below
+                outcome["error"] = err
+            finally:
+                done.set()
+
+        threading.Thread(target=call, name=f"ros call {service}", daemon=True).start()
+        end = time.monotonic() + limit
+        while not done.wait(min(0.1, max(end - time.monotonic(), 0.0))):
+            if time.monotonic() >= end or self._launch_died():
+                if getattr(proxy, "persistent", False):
+                    proxy.close()
+                msg = (f"{service}: expected an answer within {limit:g} s, got none (is the "
+                       "node hung or gone?)")
+                raise self._error(msg)
+        err = outcome.get("error")
+        if isinstance(err, rospy.ServiceException | rospy.ROSException | OSError):
+            msg = f"{service}: expected an answer, got {err}"
             raise self._error(msg) from err
+        if err is not None:
+            raise err
+        return outcome["answer"]
 
     def _error(self, message: str) -> SimulatorError:
         if self._launch_died():
