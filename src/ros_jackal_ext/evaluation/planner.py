@@ -36,6 +36,7 @@ from skimage.graph import MCP_Geometric
 
 from ros_jackal_ext.config import spec
 from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig, sensor_pose
 
 __all__ = ["FREE", "OCCUPIED", "UNKNOWN", "GlobalPlanner", "PlannerConfig"]
@@ -51,7 +52,9 @@ class PlannerConfig:
     size: float = spec(24.0, doc="side of the rolling window (m)", low=2.0)
     obstacle_range: float = spec(2.5, doc="mark hits nearer than this (m)", low=0.0)
     raytrace_range: float = spec(3.0, doc="clear free space up to this (m)", low=0.0)
-    inscribed_radius: float = spec(0.215, doc="footprint half width (m)", low=0.0)
+    inscribed_radius: float = spec(JackalConfig().half_width, doc="footprint half width (m)",
+                                   low=0.0)
+    """0.215 m: the simulated Jackal's half width (``JackalConfig``, the footprint's one home)."""
     footprint_padding: float = spec(0.1, doc="added to the footprint (m); upstream padding",
                                     low=0.0)
     inflation_radius: float = spec(0.65, doc="cost decays to neutral at this distance (m)",
