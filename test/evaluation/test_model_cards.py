@@ -1,0 +1,196 @@
+"""Model cards: every shipped model still earns its card; the card round trip on a tiny model."""
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.model_card import (
+    check_card,
+    format_card,
+    load_card,
+    shipped_cards,
+    summarize,
+)
+from ros_jackal_ext.evaluation.shipping import (
+    ShipSettings,
+    cast_policy_file,
+    evaluate_model,
+    max_action_error,
+    result_differences,
+    ship_model,
+)
+from ros_jackal_ext.paths import models_dir, package_root, resolve_model
+
+SHIPPED = shipped_cards()
+
+
+@pytest.mark.parametrize("card_file", SHIPPED, ids=lambda p: p.stem)
+def test_shipped_model_matches_its_card(card_file, tmp_path):
+    card = load_card(card_file)  # also checks the weights' SHA-256
+    ev = card.evaluation
+    paths = package_root() / ev.paths
+    rows = evaluate_model(card_file.with_name(card.weights), paths, ev.preset, ev.planner,
+                          out=tmp_path)
+    assert check_card(card, summarize(rows, paths, ev.preset, ev.planner)) == []
+
+
+def test_every_shipped_weights_file_has_a_card():
+    weights = sorted(p.stem for p in models_dir().glob("*.safetensors")) if models_dir().is_dir() \
+        else []
+    assert weights == sorted(p.stem for p in SHIPPED)
+
+
+PATHS = """world: world_0
+clearance: 0.333
+paths:
+  - name: near
+    start: [-3.0, -5.0, 0.0]
+    goal: [-1.5, -5.0]
+    optimal_distance: 1.5
+  - name: far
+    start: [5.172, -1.731, -0.129]
+    goal: [1.730, 5.681]
+    optimal_distance: 8.172
+"""
+
+
+@pytest.fixture(scope="module")
+def run_logdir(tiny_policy, tmp_path_factory):
+    """A finished run's logdir as the learner leaves it (actor, progress, one checkpoint)."""
+    logdir = tmp_path_factory.mktemp("run") / "logs"
+    (logdir / "checkpoints" / "ckpt_0000012288").mkdir(parents=True)
+    (logdir / "policy.safetensors").write_bytes(tiny_policy.read_bytes())
+    (logdir / "progress.json").write_text(json.dumps(
+        {"phase": "finished", "env_steps": 12288, "success": 0.25, "collision": 0.5}))
+    (logdir / "checkpoints" / "ckpt_0000012288" / "state.json").write_text(json.dumps(
+        {"checkpoint_version": 1, "learner": {"env_steps": 12288, "wall_s": 61.34}}))
+    paths = logdir.parent / "tiny_paths.yaml"
+    paths.write_text(PATHS)
+    return logdir, paths
+
+
+def test_card_round_trip_on_a_tiny_model(run_logdir, tmp_path):
+    logdir, paths = run_logdir
+    settings = ShipSettings(logdir, package_root() / "configs/td3_smoke.yaml", "tiny", paths,
+                            dtype="fp16", commit="abc123", out_dir=tmp_path,
+                            description="random actor (test)")
+    card, card_file = ship_model(settings)
+    assert card_file == tmp_path / "tiny.yaml"
+    weights = tmp_path / "tiny.safetensors"
+    assert weights.stat().st_size < (logdir / "policy.safetensors").stat().st_size * 0.6
+    loaded = load_card(card_file)
+    assert loaded == card
+    assert (loaded.training.env_steps, loaded.training.wall_time_s) == (12288, 61.3)
+    assert (loaded.training.success, loaded.training.collision) == (0.25, 0.5)
+    assert loaded.training.commit == "abc123"
+    assert loaded.training.config == "configs/td3_smoke.yaml"
+    ev = loaded.evaluation
+    assert ev.n_tasks == 2 and ev.paths == str(paths)
+    # the card test's check: a fresh evaluation of the shipped file agrees, a changed one does not
+    fresh = summarize(evaluate_model(weights, paths, ev.preset, ev.planner), paths, ev.preset,
+                      ev.planner)
+    assert check_card(loaded, fresh) == []
+    stale = type(fresh)(**{**fresh.__dict__, "mean_score": fresh.mean_score + 1.0})
+    assert check_card(loaded, stale) == [f"evaluation.mean_score: card {ev.mean_score}, now "
+                                         f"{stale.mean_score}"]
+    with pytest.raises(ConfigError, match=r"tiny\.yaml: --name: refusing to overwrite|"
+                                          r"tiny\.safetensors: --name: refusing to overwrite"):
+        ship_model(settings)
+
+
+def test_fp16_and_bf16_actors_act_like_fp32(tiny_policy, tmp_path):
+    for dtype, tol in (("fp16", 5e-3), ("bf16", 3e-2)):
+        stored = tmp_path / f"{dtype}.safetensors"
+        cast_policy_file(tiny_policy, stored, dtype)
+        error = max_action_error(tiny_policy, stored)
+        assert 0.0 < error <= tol, dtype
+    cast_policy_file(tiny_policy, tmp_path / "fp32.safetensors", "fp32")
+    assert max_action_error(tiny_policy, tmp_path / "fp32.safetensors") == 0.0
+
+
+def test_result_differences_name_the_task_and_column():
+    a = [{"path": "p1", "success": "yes", "score": "100.00", "collisions": "0"}]
+    b = [{"path": "p1", "success": "yes", "score": "99.00", "collisions": "0"}]
+    assert result_differences(a, b) == ["p1: score 100.00 (fp32) vs 99.00"]
+    assert result_differences(a, a) == []
+
+
+def test_card_errors_name_the_file_and_field(run_logdir, tmp_path):
+    logdir, paths = run_logdir
+    card, card_file = ship_model(ShipSettings(
+        logdir, package_root() / "configs/td3_smoke.yaml", "tiny", paths, dtype="fp32",
+        commit="abc", out_dir=tmp_path))
+    data = yaml.safe_load(card_file.read_text())
+    bad = tmp_path / "tiny.yaml"
+    data["evaluation"]["successes"] = data["evaluation"]["n_tasks"] + 1
+    bad.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match=r"tiny\.yaml: evaluation\.successes: expected at most"):
+        load_card(bad)
+    data = yaml.safe_load(format_card(card))
+    data["evaluation"]["succes"] = 0.5
+    bad.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match=r"evaluation\.succes: unknown key \(did you mean"):
+        load_card(bad)
+    (tmp_path / "tiny.safetensors").write_bytes(b"changed")
+    bad.write_text(format_card(card))
+    with pytest.raises(ConfigError, match=r"tiny\.yaml: sha256: expected the SHA-256"):
+        load_card(bad)
+
+
+def test_missing_progress_is_named(tiny_policy, tmp_path):
+    (tmp_path / "policy.safetensors").write_bytes(tiny_policy.read_bytes())
+    with pytest.raises(ConfigError, match=r"progress\.json: file not found"):
+        ship_model(ShipSettings(tmp_path, package_root() / "configs/td3_smoke.yaml", "x",
+                                tmp_path / "p.yaml", out_dir=tmp_path / "m"))
+
+
+def test_model_names_resolve_to_models_dir(tmp_path, monkeypatch):
+    from ros_jackal_ext import paths as paths_module
+
+    root = tmp_path / "pkg"
+    (root / "models").mkdir(parents=True)
+    (root / "models" / "extended.safetensors").write_bytes(b"")
+    monkeypatch.setattr(paths_module, "package_root", lambda: root)
+    assert resolve_model("extended") == root / "models" / "extended.safetensors"
+    assert resolve_model("runs/x/policy.safetensors") == Path("runs/x/policy.safetensors")
+    assert resolve_model("actor.safetensors") == Path("actor.safetensors")
+    with pytest.raises(ConfigError, match=r"models: model: expected a shipped model name "
+                                          r"\(extended\) or a path.*got 'extendd'"):
+        resolve_model("extendd")
+
+
+def test_load_policy_accepts_a_model_name(tiny_policy, tmp_path, monkeypatch):
+    from ros_jackal_ext import paths as paths_module
+    from ros_jackal_ext.rl_algos.serialize import load_policy
+
+    (tmp_path / "models").mkdir()
+    (tmp_path / "models" / "tiny.safetensors").write_bytes(tiny_policy.read_bytes())
+    monkeypatch.setattr(paths_module, "package_root", lambda: tmp_path)
+    obs = np.zeros(724, dtype=np.float32)
+    assert np.array_equal(load_policy("tiny")(obs), load_policy(tiny_policy)(obs))
+
+
+DEVEL_SETUP = package_root() / "catkin_ws/devel/setup.bash"
+
+
+@pytest.mark.skipif(not DEVEL_SETUP.is_file(), reason="catkin workspace not built")
+@pytest.mark.parametrize(("launch", "model", "expected"), [
+    ("policy.launch", None, "/models/extended.safetensors"),
+    ("bringup.launch", None, "/models/extended.safetensors"),
+    ("policy.launch", "non_extended", "/models/non_extended.safetensors"),
+    ("policy.launch", "runs/x/policy.safetensors", "runs/x/policy.safetensors"),
+])
+def test_launch_files_turn_a_model_name_into_models_path(launch, model, expected):
+    arg = f" model:={model}" if model else ""
+    out = subprocess.run(["bash", "-c", f"source {DEVEL_SETUP} && roslaunch --dump-params "
+                          f"ros_jackal_ext {launch}{arg}"], capture_output=True, text=True,
+                         timeout=60, check=True).stdout
+    params = yaml.safe_load(out)
+    value = params["/policy_node/policy"]
+    assert value.endswith(expected)
+    assert value.startswith("/") == (model is None or "/" not in model)
