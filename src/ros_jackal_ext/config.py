@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import math
 import types
 import typing
 from collections.abc import Mapping
@@ -21,6 +22,7 @@ from typing import Any, TypeVar
 import yaml
 
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
 
 __all__ = ["from_dict", "load_yaml", "spec", "to_dict"]
 
@@ -46,13 +48,28 @@ def spec(
     return dataclasses.field(default=default, metadata=meta)
 
 
+MAX_YAML_BYTES = 16 << 20
+"""Configs, task and path files are kilobytes; a bigger file is not one of them."""
+
+
 def load_yaml(path: str | Path) -> dict[str, Any]:
-    """Read a YAML mapping; errors name the file."""
+    """Read a YAML mapping; errors name the file.
+
+    Only a regular file is read (a directory or FIFO is an error, never a hang), as UTF-8.
+    """
     file = Path(path)
     try:
-        data = yaml.safe_load(file.read_text(encoding="utf-8"))
+        data = yaml.safe_load(read_regular_bytes(file, limit=MAX_YAML_BYTES).decode("utf-8"))
     except FileNotFoundError as err:
         msg = "file not found"
+        raise ConfigError(msg, where=file) from err
+    except NotRegularFileError as err:
+        raise ConfigError(str(err).removeprefix(f"{file}: "), where=file) from err
+    except UnicodeDecodeError as err:
+        msg = f"expected UTF-8 text, got byte {err.object[err.start]:#04x} at offset {err.start}"
+        raise ConfigError(msg, where=file) from err
+    except OSError as err:
+        msg = f"expected a readable YAML file, got {err.strerror or err}"
         raise ConfigError(msg, where=file) from err
     except yaml.YAMLError as err:
         msg = f"invalid YAML: {err}"
@@ -152,6 +169,9 @@ def _convert(tp: Any, value: Any, meta: Mapping[str, Any], where: str | Path | N
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             msg = f"expected a float{_range_text(meta)}, got {value!r}"
+            raise ConfigError(msg, where=where, field=name)
+        if not math.isfinite(value):  # NaN passes every range check: reject it here
+            msg = f"expected a finite float{_range_text(meta)}, got {value!r}"
             raise ConfigError(msg, where=where, field=name)
         value = float(value)
     elif tp is int:

@@ -99,13 +99,13 @@ def _setup_logging() -> None:
 
 def _learner(args: argparse.Namespace) -> int:
     from ros_jackal_ext.training.buffer_dir import storage_errors
-    from ros_jackal_ext.training.config import check_worlds, load_run_config
+    from ros_jackal_ext.training.config import check_run, load_run_config
     from ros_jackal_ext.training.learner import Learner
 
     _setup_logging()
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
                                                          num_actors=args.actors, seed=args.seed)
-    check_worlds(config, where=args.config)
+    check_run(config, where=args.config)
     logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
     flag = _StopFlag()
     with storage_errors(args.buffer):  # ENOSPC/EROFS: one line that says what to do
@@ -139,12 +139,12 @@ def _train(args: argparse.Namespace) -> int:
 
     from ros_jackal_ext.errors import ConfigError
     from ros_jackal_ext.training.buffer_dir import BufferDir
-    from ros_jackal_ext.training.config import check_worlds, load_run_config
+    from ros_jackal_ext.training.config import check_run, load_run_config
     from ros_jackal_ext.training.supervisor import Supervisor
 
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
                                                          num_actors=args.actors, seed=args.seed)
-    check_worlds(config, where=args.config)  # a bad world would crash-loop every actor
+    check_run(config, where=args.config)  # a bad world would crash-loop every actor
     buffer = _default_dir(args.config, args.buffer, "buffer", config.seed)
     logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
     if args.resume:  # the last finish's stop.json would make the new actors exit at once

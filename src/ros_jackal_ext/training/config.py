@@ -9,6 +9,7 @@ so there is exactly one place for each number.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -17,8 +18,8 @@ from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos.td3 import TD3Config
 
-__all__ = ["ActorsSection", "EnvSection", "RunConfig", "TrainingSection", "check_worlds",
-           "load_run_config"]
+__all__ = ["ActorsSection", "EnvSection", "RunConfig", "TrainingSection", "check_memory",
+           "check_run", "check_worlds", "load_run_config", "replay_bytes"]
 
 DEFAULT_ENV_ID = "ros_jackal_ext/MotionControlContinuousLaser-v0"
 
@@ -164,6 +165,41 @@ def check_worlds(config: RunConfig, *, where: str | Path) -> None:
         except WorldError as err:
             msg = f"expected a loadable world, got {err}"
             raise ConfigError(msg, where=where, field=key) from err
+
+
+def replay_bytes(config: RunConfig) -> int:
+    """Bytes the learner's replay buffer holds when full (rl_algos.ReplayBuffer's arrays)."""
+    td3 = config.td3
+    row = 4 * td3.stack_frame * td3.obs_dim + 4 * td3.action_dim + 4 + 4 + 1
+    return int(td3.buffer_size) * row
+
+
+def check_memory(config: RunConfig, *, where: str | Path, total: int | None = None) -> None:
+    """Refuse a replay buffer that cannot fit in this machine's memory, before allocating it.
+
+    The buffer's pages are mapped lazily, so a too-large one would fail hours later when it
+    fills (or at once, with numpy's "cannot allocate 2.63 TiB").
+
+    Raises:
+        ConfigError: naming ``td3.buffer_size``, with the bytes needed and available.
+    """
+    if total is None:
+        try:
+            total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+        except (ValueError, OSError):  # not a POSIX system that reports it: nothing to check
+            return
+    need = replay_bytes(config)
+    if need > total:
+        msg = (f"expected a replay buffer that fits in this machine's memory ({total / 2**30:.1f} "
+               f"GiB), got {config.td3.buffer_size} rows x {need // config.td3.buffer_size} "
+               f"bytes = {need / 2**30:.1f} GiB")
+        raise ConfigError(msg, where=where, field="td3.buffer_size")
+
+
+def check_run(config: RunConfig, *, where: str | Path) -> None:
+    """Everything a learner checks before any process starts: worlds and memory."""
+    check_worlds(config, where=where)
+    check_memory(config, where=where)
 
 
 def load_run_config(path: str | Path) -> RunConfig:
