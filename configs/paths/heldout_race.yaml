@@ -4,7 +4,7 @@
 # 60 random tasks (60 per world): 8-11 m apart, start and goal >= 1 m from every obstacle surface
 # (envs.tasks.RandomTask, the training sampler), kept only if the 0.333 m robot disk can drive
 # them. optimal_distance: evaluation.optimal, recomputed by the tests.
-description: "Held-out random tasks in the Race World (beside the ten race paths): 8-11 m like the training tasks, 1.0 m clearance so that the 2.2-3.2 m lanes hold starts and goals too"
+description: "Held-out random tasks in the Race World (beside the ten race paths): 8-11 m like the training tasks, 1.0 m clearance so that the lanes (about 2.7 m wide, at most 1.35 m from a wall) hold starts and goals too"
 world: race  # default world of every path
 clearance: 0.333  # m, robot disk radius of optimal_distance
 paths:
