@@ -97,3 +97,35 @@ def test_a_fifo_world_is_refused_not_waited_on(tmp_path: Path) -> None:
     os.mkfifo(tmp_path / "fifo.world")
     with pytest.raises(WorldError, match=r"fifo\.world: expected a regular file, got a FIFO"):
         load_world(tmp_path / "fifo.world")
+
+
+# ---------------------------------------------------------------- 11: path files
+@pytest.mark.parametrize(("text", "message"), [
+    ("world: race\npaths: []\n", r"paths\.yaml: paths: expected at least one path, got an "
+                                 r"empty list"),
+    ("world: race\npaths:\n  - {name: p1, start: [.nan, 0, 0], goal: [1, 1], "
+     "optimal_distance: 2}\n", r"paths\.yaml: paths\[0\]\.start\[0\]: expected a finite float, "
+                               r"got nan"),
+    ("world: race\npaths:\n  - {name: p1, start: [0, 0, 0], goal: [1, .inf], "
+     "optimal_distance: 2}\n", r"paths\[0\]\.goal\[1\]: expected a finite float, got inf"),
+])
+def test_path_files_name_the_file_and_path(tmp_path: Path, text: str, message: str) -> None:
+    from ros_jackal_ext.errors import ConfigError
+    from ros_jackal_ext.evaluation.paths import load_paths
+
+    path = tmp_path / "paths.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError, match=message):
+        load_paths(path)
+
+
+def test_evaluate_with_no_paths_exits_2_in_one_line(tmp_path: Path) -> None:
+    path = tmp_path / "paths.yaml"
+    path.write_text("world: race\npaths: []\n")
+    done = subprocess.run([sys.executable, "-m", "ros_jackal_ext.cli", "evaluate", "--model",
+                           "extended", "--paths", str(path), "--out", str(tmp_path / "out")],
+                          capture_output=True, text=True, timeout=120, check=False)
+    assert done.returncode == 2, done.stderr[-2000:]
+    assert "Traceback" not in done.stderr
+    assert "expected at least one path" in done.stderr
+    assert not (tmp_path / "out").exists()

@@ -59,12 +59,16 @@ def load_paths(path: str | Path) -> PathSet:
     """Read and validate a path file; a bare name resolves in configs/paths/.
 
     Raises:
-        ConfigError: missing file, unknown key, bad value, duplicate name, or no world.
+        ConfigError: missing file, unknown key, bad or non-finite value, no paths, a duplicate
+            name, or no world.
     """
     file = Path(path)
     if not file.is_file() and (configs_dir() / "paths" / f"{path}.yaml").is_file():
         file = configs_dir() / "paths" / f"{path}.yaml"
-    loaded = from_dict(PathSet, load_yaml(file), where=file)
+    loaded = from_dict(PathSet, load_yaml(file), where=file)  # NaN/inf: from_dict refuses
+    if not loaded.paths:  # evaluating nothing would "succeed" with empty results
+        msg = "expected at least one path, got an empty list"
+        raise ConfigError(msg, where=file, field="paths")
     fixed = []
     for i, p in enumerate(loaded.paths):
         world = p.world or loaded.world
