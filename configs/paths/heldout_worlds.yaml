@@ -72,63 +72,63 @@ paths:
   - name: heldout_1_1
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [6.053, 6.229, 3.112]  # x m, y m, yaw rad
-    goal: [-4.408, 5.334]  # x m, y m
-    optimal_distance: 10.499  # m, evaluation.optimal
+    start: [-4.861, 4.143, 1.354]  # x m, y m, yaw rad
+    goal: [3.726, 5.080]  # x m, y m
+    optimal_distance: 8.638  # m, evaluation.optimal
   - name: heldout_1_2
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-5.242, -5.134, -1.345]  # x m, y m, yaw rad
-    goal: [-6.207, 4.906]  # x m, y m
-    optimal_distance: 10.086  # m, evaluation.optimal
+    start: [-0.071, -4.775, 0.258]  # x m, y m, yaw rad
+    goal: [-4.872, 4.745]  # x m, y m
+    optimal_distance: 10.678  # m, evaluation.optimal
   - name: heldout_1_3
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [0.518, -5.529, 1.989]  # x m, y m, yaw rad
-    goal: [0.223, 4.944]  # x m, y m
-    optimal_distance: 10.555  # m, evaluation.optimal
+    start: [-2.458, 4.346, 2.919]  # x m, y m, yaw rad
+    goal: [-2.073, -3.973]  # x m, y m
+    optimal_distance: 8.328  # m, evaluation.optimal
   - name: heldout_1_4
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-2.169, -3.257, 1.955]  # x m, y m, yaw rad
-    goal: [-5.851, 6.285]  # x m, y m
-    optimal_distance: 10.380  # m, evaluation.optimal
+    start: [-0.790, 4.237, -0.462]  # x m, y m, yaw rad
+    goal: [-3.443, -5.206]  # x m, y m
+    optimal_distance: 9.809  # m, evaluation.optimal
   - name: heldout_1_5
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [5.091, -4.051, 1.422]  # x m, y m, yaw rad
-    goal: [5.407, 5.931]  # x m, y m
-    optimal_distance: 9.987  # m, evaluation.optimal
+    start: [-5.719, 4.527, -2.587]  # x m, y m, yaw rad
+    goal: [-6.211, -4.069]  # x m, y m
+    optimal_distance: 8.610  # m, evaluation.optimal
   - name: heldout_1_6
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-6.131, 4.672, -1.570]  # x m, y m, yaw rad
-    goal: [3.023, 4.782]  # x m, y m
-    optimal_distance: 9.171  # m, evaluation.optimal
+    start: [5.932, 2.739, 2.140]  # x m, y m, yaw rad
+    goal: [-1.641, -3.891]  # x m, y m
+    optimal_distance: 10.357  # m, evaluation.optimal
   - name: heldout_1_7
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-4.033, 4.651, 0.545]  # x m, y m, yaw rad
-    goal: [4.378, 5.424]  # x m, y m
-    optimal_distance: 8.497  # m, evaluation.optimal
+    start: [-0.304, -4.906, 0.176]  # x m, y m, yaw rad
+    goal: [3.062, 4.428]  # x m, y m
+    optimal_distance: 9.934  # m, evaluation.optimal
   - name: heldout_1_8
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [6.070, -3.385, -2.182]  # x m, y m, yaw rad
-    goal: [0.410, 5.774]  # x m, y m
-    optimal_distance: 11.169  # m, evaluation.optimal
+    start: [-4.090, -5.153, -0.693]  # x m, y m, yaw rad
+    goal: [5.171, -4.470]  # x m, y m
+    optimal_distance: 9.286  # m, evaluation.optimal
   - name: heldout_1_9
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [5.523, -5.218, -1.940]  # x m, y m, yaw rad
-    goal: [6.051, 3.769]  # x m, y m
-    optimal_distance: 9.002  # m, evaluation.optimal
+    start: [-3.918, -4.803, -1.025]  # x m, y m, yaw rad
+    goal: [-4.456, 4.086]  # x m, y m
+    optimal_distance: 9.234  # m, evaluation.optimal
   - name: heldout_1_10
     world: heldout/heldout_1
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [2.558, 5.070, 2.582]  # x m, y m, yaw rad
-    goal: [-5.467, 4.661]  # x m, y m
-    optimal_distance: 8.076  # m, evaluation.optimal
+    start: [-2.712, -4.812, -1.970]  # x m, y m, yaw rad
+    goal: [-1.146, 4.252]  # x m, y m
+    optimal_distance: 9.198  # m, evaluation.optimal
   - name: heldout_2_1
     world: heldout/heldout_2
     description: "random task: 8-11 m apart, 1.7 m clearance"
@@ -192,63 +192,63 @@ paths:
   - name: heldout_3_1
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [0.376, -4.982, 0.645]  # x m, y m, yaw rad
-    goal: [-2.038, 5.436]  # x m, y m
-    optimal_distance: 10.863  # m, evaluation.optimal
+    start: [1.172, -4.855, 0.136]  # x m, y m, yaw rad
+    goal: [2.982, 4.231]  # x m, y m
+    optimal_distance: 9.365  # m, evaluation.optimal
   - name: heldout_3_2
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-5.735, -4.597, -2.350]  # x m, y m, yaw rad
-    goal: [2.304, -4.518]  # x m, y m
-    optimal_distance: 8.039  # m, evaluation.optimal
+    start: [-3.509, -5.297, -0.956]  # x m, y m, yaw rad
+    goal: [4.469, -4.493]  # x m, y m
+    optimal_distance: 8.018  # m, evaluation.optimal
   - name: heldout_3_3
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [4.525, -5.049, -2.891]  # x m, y m, yaw rad
-    goal: [-4.649, -6.201]  # x m, y m
-    optimal_distance: 9.246  # m, evaluation.optimal
+    start: [-5.131, -5.106, -0.704]  # x m, y m, yaw rad
+    goal: [-4.002, 4.997]  # x m, y m
+    optimal_distance: 10.375  # m, evaluation.optimal
   - name: heldout_3_4
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-3.494, 4.531, 1.141]  # x m, y m, yaw rad
-    goal: [5.877, 5.230]  # x m, y m
-    optimal_distance: 9.397  # m, evaluation.optimal
+    start: [-5.444, 4.681, 1.141]  # x m, y m, yaw rad
+    goal: [3.077, 5.130]  # x m, y m
+    optimal_distance: 8.533  # m, evaluation.optimal
   - name: heldout_3_5
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [5.484, 6.031, 1.770]  # x m, y m, yaw rad
-    goal: [-4.696, 5.786]  # x m, y m
-    optimal_distance: 10.183  # m, evaluation.optimal
+    start: [2.684, 5.931, 1.770]  # x m, y m, yaw rad
+    goal: [-6.146, 5.586]  # x m, y m
+    optimal_distance: 8.837  # m, evaluation.optimal
   - name: heldout_3_6
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-6.275, 4.583, 2.268]  # x m, y m, yaw rad
-    goal: [-6.094, -5.875]  # x m, y m
-    optimal_distance: 10.460  # m, evaluation.optimal
+    start: [4.926, 5.903, 0.706]  # x m, y m, yaw rad
+    goal: [-4.321, 5.172]  # x m, y m
+    optimal_distance: 9.276  # m, evaluation.optimal
   - name: heldout_3_7
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-0.402, -4.932, 1.517]  # x m, y m, yaw rad
-    goal: [-0.370, 4.404]  # x m, y m
-    optimal_distance: 9.336  # m, evaluation.optimal
+    start: [5.460, -4.526, 0.158]  # x m, y m, yaw rad
+    goal: [-5.001, -4.837]  # x m, y m
+    optimal_distance: 10.466  # m, evaluation.optimal
   - name: heldout_3_8
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-3.558, -5.834, -0.884]  # x m, y m, yaw rad
-    goal: [-1.503, 4.786]  # x m, y m
-    optimal_distance: 10.848  # m, evaluation.optimal
+    start: [6.160, -5.055, -1.677]  # x m, y m, yaw rad
+    goal: [4.126, 4.376]  # x m, y m
+    optimal_distance: 10.122  # m, evaluation.optimal
   - name: heldout_3_9
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [1.810, 6.276, 2.830]  # x m, y m, yaw rad
-    goal: [-0.157, -4.418]  # x m, y m
-    optimal_distance: 10.950  # m, evaluation.optimal
+    start: [-3.403, 5.030, 0.078]  # x m, y m, yaw rad
+    goal: [-0.213, -4.962]  # x m, y m
+    optimal_distance: 10.862  # m, evaluation.optimal
   - name: heldout_3_10
     world: heldout/heldout_3
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-4.132, 4.563, -2.144]  # x m, y m, yaw rad
-    goal: [1.539, -4.383]  # x m, y m
-    optimal_distance: 11.023  # m, evaluation.optimal
+    start: [2.468, 4.663, -2.144]  # x m, y m, yaw rad
+    goal: [-5.911, 4.417]  # x m, y m
+    optimal_distance: 8.383  # m, evaluation.optimal
   - name: heldout_4_1
     world: heldout/heldout_4
     description: "random task: 8-11 m apart, 1.7 m clearance"
@@ -312,63 +312,63 @@ paths:
   - name: heldout_5_1
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [5.200, 5.592, -2.944]  # x m, y m, yaw rad
-    goal: [-5.392, 4.688]  # x m, y m
-    optimal_distance: 10.681  # m, evaluation.optimal
+    start: [5.000, 5.092, -2.944]  # x m, y m, yaw rad
+    goal: [-4.642, 4.538]  # x m, y m
+    optimal_distance: 9.658  # m, evaluation.optimal
   - name: heldout_5_2
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [3.143, -4.101, -2.938]  # x m, y m, yaw rad
-    goal: [-1.249, 4.035]  # x m, y m
-    optimal_distance: 9.802  # m, evaluation.optimal
+    start: [0.840, 4.291, -2.728]  # x m, y m, yaw rad
+    goal: [-5.028, -4.328]  # x m, y m
+    optimal_distance: 11.066  # m, evaluation.optimal
   - name: heldout_5_3
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [5.326, -4.392, -0.644]  # x m, y m, yaw rad
-    goal: [5.016, 5.405]  # x m, y m
-    optimal_distance: 10.024  # m, evaluation.optimal
+    start: [3.226, -4.142, -0.644]  # x m, y m, yaw rad
+    goal: [5.416, 4.955]  # x m, y m
+    optimal_distance: 9.428  # m, evaluation.optimal
   - name: heldout_5_4
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [4.837, -4.715, 3.139]  # x m, y m, yaw rad
-    goal: [-4.631, -6.000]  # x m, y m
-    optimal_distance: 9.567  # m, evaluation.optimal
+    start: [2.753, 3.791, 2.116]  # x m, y m, yaw rad
+    goal: [4.936, -5.426]  # x m, y m
+    optimal_distance: 9.472  # m, evaluation.optimal
   - name: heldout_5_5
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-6.173, -4.155, 0.219]  # x m, y m, yaw rad
-    goal: [-0.841, 4.020]  # x m, y m
-    optimal_distance: 10.213  # m, evaluation.optimal
+    start: [-2.523, -3.955, 0.219]  # x m, y m, yaw rad
+    goal: [-2.491, 4.070]  # x m, y m
+    optimal_distance: 8.025  # m, evaluation.optimal
   - name: heldout_5_6
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [4.702, 4.726, 0.595]  # x m, y m, yaw rad
-    goal: [-4.827, 6.270]  # x m, y m
-    optimal_distance: 9.717  # m, evaluation.optimal
+    start: [2.009, -4.963, -1.378]  # x m, y m, yaw rad
+    goal: [-0.580, 5.135]  # x m, y m
+    optimal_distance: 10.574  # m, evaluation.optimal
   - name: heldout_5_7
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-5.334, 4.705, 1.866]  # x m, y m, yaw rad
-    goal: [5.548, 4.200]  # x m, y m
-    optimal_distance: 10.895  # m, evaluation.optimal
+    start: [2.581, -3.880, 2.062]  # x m, y m, yaw rad
+    goal: [-5.519, -4.340]  # x m, y m
+    optimal_distance: 8.113  # m, evaluation.optimal
   - name: heldout_5_8
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [3.097, -4.764, 0.547]  # x m, y m, yaw rad
-    goal: [-6.116, -5.603]  # x m, y m
-    optimal_distance: 9.330  # m, evaluation.optimal
+    start: [0.722, -4.589, -0.479]  # x m, y m, yaw rad
+    goal: [-1.067, 5.154]  # x m, y m
+    optimal_distance: 9.906  # m, evaluation.optimal
   - name: heldout_5_9
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [-0.192, 3.749, -1.529]  # x m, y m, yaw rad
-    goal: [5.478, -5.633]  # x m, y m
-    optimal_distance: 11.417  # m, evaluation.optimal
+    start: [-0.942, 3.999, -1.529]  # x m, y m, yaw rad
+    goal: [-2.872, -4.933]  # x m, y m
+    optimal_distance: 9.536  # m, evaluation.optimal
   - name: heldout_5_10
     world: heldout/heldout_5
     description: "random task: 8-11 m apart, 1.7 m clearance"
-    start: [1.308, 6.091, 1.909]  # x m, y m, yaw rad
-    goal: [3.684, -4.106]  # x m, y m
-    optimal_distance: 10.470  # m, evaluation.optimal
+    start: [3.675, -4.359, 0.924]  # x m, y m, yaw rad
+    goal: [1.832, 6.279]  # x m, y m
+    optimal_distance: 10.796  # m, evaluation.optimal
   - name: heldout_6_1
     world: heldout/heldout_6
     description: "random task: 8-11 m apart, 1.7 m clearance"

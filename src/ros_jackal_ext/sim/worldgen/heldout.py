@@ -4,8 +4,8 @@ Same enclosure and obstacle types as the 16 training worlds (custom.py), drawn f
 seed no training world uses (:data:`HELDOUT_SEED`), in two kinds:
 
 * two layout styles the training worlds do not have: **office** (rooms off a central corridor,
-  one door each, a desk in some rooms) and **warehouse** (rows of shelving with pallets in the
-  cross aisles);
+  one door each, a desk in some rooms) and **warehouse** (rows of shelving, pallets against the
+  outer walls, building columns at aisle ends);
 * four training styles (clutter belt, small maze, forest patches, scattered boxes) redrawn with
   the held-out seed: the same kind of scene, new obstacle positions.
 
@@ -60,7 +60,7 @@ def _office(b: SceneBuilder, rng: np.random.Generator) -> None:
 
 
 def _warehouse(b: SceneBuilder, rng: np.random.Generator) -> None:
-    """Shelving rows along y with aisles between them and pallets in the cross aisles."""
+    """Shelving rows along y, pallets against the outer walls, building columns in the aisles."""
     rows = int(rng.integers(3, 5))  # 3 or 4 shelving rows, 2.2-3 m aisles between them
     xs = np.linspace(-HALF, HALF, rows + 2)[1:-1] + rng.uniform(-0.3, 0.3, size=rows)
     top = float(rng.uniform(1.8, 2.6))  # shelves span y in [-top, top]: cross aisles stay open
@@ -71,8 +71,16 @@ def _warehouse(b: SceneBuilder, rng: np.random.Generator) -> None:
             b.wall(float(x), gap + 0.6, float(x), top)
         else:
             b.wall(float(x), -top, float(x), top)
-    for y0, y1 in ((top + 1.8, HALF - 1.0), (-HALF + 1.0, -top - 1.8)):
-        b.scatter(rng, 2, MIXED, (-6.5, y0, 6.5, y1), gap=2.6, boxes=0.7)
+    for side in (1, -1):  # pallets (unit boxes) against the walls, in stacks of one or two
+        for x in rng.choice(np.arange(-6.5, 7.0, 1.0), size=int(rng.integers(3, 6)),
+                            replace=False):
+            b.box(float(x), side * (HALF - 0.5))
+            if rng.random() < 0.4:
+                b.box(float(x) + 1.0, side * (HALF - 0.5))
+    aisles = (xs[:-1] + xs[1:]) / 2  # a column at an end of some aisles
+    for x in aisles:
+        if rng.random() < 0.5:
+            b.cylinder(float(x), float(rng.choice((-1.0, 1.0))) * (top + 0.3), "C3")
 
 
 _TRAINING_STYLES = ("clutter belt", "small maze", "cylinder forest patches", "scattered boxes")
