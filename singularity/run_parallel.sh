@@ -11,6 +11,8 @@
 # Ctrl-C (or SIGTERM) stops every container; when the learner finishes it writes stop.json and the
 # actors exit by themselves (any still running after ACTOR_GRACE_S seconds are stopped).
 # Container output: $LOGDIR/containers/{learner,actor_K}.log. Works with apptainer or singularity.
+# LEARNER_GPU=1 gives the learner container the host's NVIDIA GPU (`--nv`) for a CUDA learner
+# (td3.device auto or cuda); actors never get it, they run on the CPU.
 set -euo pipefail
 
 usage() {
@@ -79,8 +81,11 @@ on_signal() {
 trap 'on_signal SIGINT 130' INT
 trap 'on_signal SIGTERM 143' TERM
 
-echo "[run_parallel] $runtime: learner + $n_actors actors, buffer $buffer, logs $logdir/containers"
-"$runtime" run -B "$buffer" -B "$logdir" --app learner "$image" \
+gpu=()
+[[ ${LEARNER_GPU:-0} != 1 ]] || gpu=(--nv)
+echo "[run_parallel] $runtime: learner${gpu:+ (GPU)} + $n_actors actors, buffer $buffer," \
+  "logs $logdir/containers"
+"$runtime" run "${gpu[@]}" -B "$buffer" -B "$logdir" --app learner "$image" \
   "${learner_args[@]}" --buffer "$buffer" --logdir "$logdir" \
   > >(tee "$logdir/containers/learner.log") 2>&1 &
 learner_pid=$!

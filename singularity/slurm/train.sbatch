@@ -13,6 +13,9 @@
 #   ROS_JACKAL_EXT_NO_CONTAINER  1: run the host's ros_jackal_ext (ROS_JACKAL_EXT_REPO/.venv if set,
 #                                else PATH) instead of the container (clusters without apptainer)
 #   ROS_JACKAL_EXT_CONTAINER_ARGS  extra `apptainer run` options, e.g. "-B /scratch"
+#   ROS_JACKAL_EXT_LEARNER_GPU   1: the learner container gets the node's NVIDIA GPU (--nv) for a
+#                                CUDA learner (td3.device auto|cuda); submit.sh --learner-gpus sets
+#                                it, with a GPU request, for the learner job only
 #
 # Preemption and requeue: the job is requeueable; on SIGTERM (scancel, preemption, requeue) the
 # command gets SIGTERM and the script waits for it to exit cleanly. Slurm's warning signal before
@@ -66,6 +69,9 @@ else
   read -r -a extra <<<"${ROS_JACKAL_EXT_CONTAINER_ARGS:-}"
   binds=(-B "$buffer")
   [[ $role == actor ]] || binds+=(-B "$logdir")
+  if [[ $role == learner && ${ROS_JACKAL_EXT_LEARNER_GPU:-0} == 1 ]]; then
+    binds+=(--nv)  # actors stay on the CPU: only the learner sees the GPU
+  fi
   cmd=("$runtime" run "${isolation[@]}" "${binds[@]}" "${extra[@]}" --app "$role" "$image")
 fi
 

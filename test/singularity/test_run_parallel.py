@@ -24,12 +24,13 @@ CONFIG = Path(__file__).with_name("tiny_run.yaml")
 ISOLATION = "-n --network=none -p -i"
 
 
-def launch(tmp_path: Path, actors: int, max_steps: int) -> subprocess.Popen[str]:
+def launch(tmp_path: Path, actors: int, max_steps: int, *, learner_gpu: bool = False
+           ) -> subprocess.Popen[str]:
     image = tmp_path / "ros_jackal_ext.sif"
     image.write_bytes(b"stand-in image")
     env = {**os.environ, "PATH": f"{STANDIN}:{os.environ['PATH']}",
            "STANDIN_LOG": str(tmp_path / "containers.txt"), "STANDIN_REPO": str(REPO),
-           "LOGDIR": str(tmp_path / "logging")}
+           "LOGDIR": str(tmp_path / "logging"), "LEARNER_GPU": "1" if learner_gpu else "0"}
     # its own session, so the test can send Ctrl-C to the whole process group as a terminal does
     return subprocess.Popen([str(SCRIPT), str(image), str(tmp_path / "buffer"), str(actors), "--",
                              "--config", str(CONFIG), "--max-steps", str(max_steps)],
@@ -56,7 +57,7 @@ def alive(pid: int) -> bool:
 
 
 def test_learner_and_isolated_actors_share_the_buffer_and_finish(tmp_path: Path) -> None:
-    proc = launch(tmp_path, actors=2, max_steps=800)
+    proc = launch(tmp_path, actors=2, max_steps=800, learner_gpu=True)
     out, _ = proc.communicate(timeout=300)
     assert proc.returncode == 0, out
     buffer = (tmp_path / "buffer").resolve()
@@ -65,7 +66,9 @@ def test_learner_and_isolated_actors_share_the_buffer_and_finish(tmp_path: Path)
     learner_options = started["learner"][1]
     assert ISOLATION not in learner_options
     assert f"-B {buffer}" in learner_options
+    assert learner_options.startswith("--nv")  # LEARNER_GPU=1: the learner gets the GPU ...
     for name in ("actor 0", "actor 1"):
+        assert "--nv" not in started[name][1]  # ... and the actors never do
         assert started[name][1].startswith(ISOLATION)
         assert f"-B {buffer}" in started[name][1]
     assert all(not alive(pid) for pid, _ in started.values())
@@ -92,6 +95,7 @@ def test_ctrl_c_stops_every_container_cleanly(tmp_path: Path) -> None:
     assert proc.returncode == 130, out
     assert "stopping 3 containers" in out
     assert all(not alive(pid) for pid, _ in containers(tmp_path).values())
+    assert all("--nv" not in options for _, options in containers(tmp_path).values())
     # a clean stop: the learner wrote its final progress on the way out (SIGKILL would not)
     progress = json.loads((tmp_path / "logging" / "progress.json").read_text())
     assert progress["phase"] == "stopped"
