@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from rosbags.highlevel import AnyReader
@@ -65,7 +65,7 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
         with AnyReader([file], default_typestore=typestore()) as reader:
             connections = [c for c in reader.connections if c.topic in wanted]
             for conn, t, raw in reader.messages(connections=connections):
-                msg = reader.deserialize(raw, conn.msgtype)
+                msg: Any = reader.deserialize(raw, conn.msgtype)  # a typestore class
                 if conn.topic == ros_names.ODOM:
                     p = msg.pose.pose
                     odom.append((t, p.position.x, p.position.y, _yaw(p.orientation)))

@@ -77,7 +77,9 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
     * v0: ros_jackal semantics (bugs above fixed), thesis defaults.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 5}
+    # gymnasium declares metadata an instance attribute but reads it from the class
+    metadata: ClassVar[dict[str, Any]] = {  # type: ignore[misc]
+        "render_modes": ["rgb_array"], "render_fps": 5}
 
     def __init__(self, render_mode: str | None = None, backend: str | Backend = "sim",
                  ros_options: dict[str, Any] | None = None, **kwargs: Any) -> None:

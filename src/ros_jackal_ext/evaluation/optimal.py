@@ -99,7 +99,8 @@ class VisibilityGraph:
         a, b = self._prev[k] - v, self._next[k] - v
         s1 = d[:, 0] * a[:, 1] - d[:, 1] * a[:, 0]
         s2 = d[:, 0] * b[:, 1] - d[:, 1] * b[:, 0]
-        return s1 * s2 >= -1e-12
+        visible: np.ndarray = s1 * s2 >= -1e-12
+        return visible
 
     def _visible(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """For each segment a[k]-b[k], True if it does not enter an obstacle's interior."""

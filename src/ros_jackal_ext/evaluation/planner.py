@@ -147,7 +147,8 @@ class GlobalPlanner:
             return np.ones(self.grid.shape)
         lethal = cfg.inscribed_radius + cfg.footprint_padding
         dist = distance_transform_edt(~occupied) * cfg.resolution
-        cost = 1.0 + cfg.inflation_weight * np.exp(-cfg.cost_scaling * (dist - lethal))
+        decay = np.exp(-cfg.cost_scaling * (dist - lethal))
+        cost: np.ndarray = 1.0 + cfg.inflation_weight * decay
         cost[dist > cfg.inflation_radius] = 1.0
         cost[dist <= lethal] = np.inf
         return cost

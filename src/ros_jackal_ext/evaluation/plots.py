@@ -18,6 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
 from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.evaluation.paths import TestPath
@@ -52,9 +53,11 @@ def _draw(ax: Axes, world: World, path: TestPath, optimal: np.ndarray,
                     label=f"{label} ({trace.score:.1f}%)" if first and len(traces) == 1
                     and score_in_legend else (label if first else None))
             if len(trace.collisions):
-                ax.scatter(*trace.collisions.T, marker="x", s=60, color="black", zorder=6,
+                ax.scatter(trace.collisions[:, 0], trace.collisions[:, 1], marker="x", s=60,
+                           color="black", zorder=6,
                            label="collision" if first and color == _COLORS[0] else None)
-    ax.scatter(*path.start[:2], marker="o", s=50, color="tab:green", zorder=5, label="start")
+    ax.scatter(path.start[0], path.start[1], marker="o", s=50, color="tab:green", zorder=5,
+               label="start")
     ax.scatter(*path.goal, marker="*", s=140, color="gold", edgecolor="black", zorder=5,
                label="goal")
     shown = [optimal, np.array([path.start[:2], path.goal])]
@@ -133,6 +136,6 @@ def _include(ax: Axes, points: np.ndarray, margin: float = 1.0) -> None:
     ax.set_ylim(min(y0, lo[1]), max(y1, hi[1]))
 
 
-def _save(fig: plt.Figure, out: str | Path) -> None:
+def _save(fig: Figure, out: str | Path) -> None:
     atomic_savefig(fig, out, format="png", dpi=110)
     plt.close(fig)

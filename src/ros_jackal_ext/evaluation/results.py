@@ -240,7 +240,7 @@ def write_result_dir(out: str | Path, records: Sequence[RunRecord], paths: PathS
                 arrays[f"{name}__{k}__{part}"] = np.asarray(getattr(trace, part), dtype=np.float64)
             arrays[f"{name}__{k}__score"] = np.array(trace.score)
     buffer = io.BytesIO()
-    np.savez(buffer, **arrays)
+    np.savez(buffer, allow_pickle=False, **arrays)
     atomic_write_bytes(directory / "trajectories.npz", buffer.getvalue())
     atomic_write_text(directory / "meta.json", json.dumps(dict(meta), indent=2) + "\n")
     worlds = worlds_of(paths)
@@ -274,8 +274,8 @@ def read_result_dir(directory: str | Path) -> ResultDir:
                       key=lambda k: int(k.rsplit("__", 1)[1]))
         for key in keys:
             name = key.rsplit("__", 1)[0]
-            trace = RunTrace(*(data[f"{key}__{part}"] for part in _PARTS),
-                             float(data[f"{key}__score"]))
+            trajectory, collisions, plan = (data[f"{key}__{part}"] for part in _PARTS)
+            trace = RunTrace(trajectory, collisions, plan, float(data[f"{key}__score"]))
             traces.setdefault(name, []).append(trace)
     return ResultDir(rows, traces, meta, load_paths(meta["paths"]))
 

@@ -56,7 +56,8 @@ def footprint_corners(pose: Pose2D, half_length: float, half_width: float) -> np
     c, s = math.cos(pose.yaw), math.sin(pose.yaw)
     local = np.array([[-half_length, -half_width], [half_length, -half_width],
                       [half_length, half_width], [-half_length, half_width]])
-    return local @ np.array([[c, s], [-s, c]]) + np.array([pose.x, pose.y])
+    corners: np.ndarray = local @ np.array([[c, s], [-s, c]]) + np.array([pose.x, pose.y])
+    return corners
 
 
 def footprint_separation(compiled: CompiledWorld, pose: Pose2D, half_length: float,

@@ -170,7 +170,7 @@ class FrameRenderer:
         ax.set_xlim(self._origin[0], self._origin[0] + self.width / self._scale)
         ax.set_ylim(self._origin[1], self._origin[1] + self.height / self._scale)
         ax.set_aspect("auto")
-        fig.canvas.draw()  # type: ignore[no-untyped-call]
+        fig.canvas.draw()
         rgba = np.asarray(fig.canvas.buffer_rgba())  # type: ignore[attr-defined]
         return np.ascontiguousarray(rgba[..., :3])
 
