@@ -101,8 +101,8 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
             "planner": settings.planner, "runs": settings.runs, "seed": settings.seed,
             "lookahead": None if planner is None else planner.lookahead,
             "backend": settings.backend, "label": label, "source": "live"}
-    write_result_dir(settings.out, records, path_set, score, meta,
-                     f"Evaluation: {Path(settings.model).name} on {Path(settings.paths).name}")
+    title = f"Evaluation: {Path(settings.model).name} on {Path(settings.paths).name}"
+    write_result_dir(records, settings.out, paths=path_set, score=score, meta=meta, title=title)
     return records
 
 
@@ -171,8 +171,8 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
         atomic_write_text(listing, format_paths(path_set, "Paths measured from bags by analyze."))
     meta = {"paths": str(listing), "preset": preset_name, "source": "bags",
             "bags": len(records), "label": "bags"}
-    return write_result_dir(out, records, path_set, score, meta,
-                            f"Analysis of {len(records)} bag(s)")
+    return write_result_dir(records, out, paths=path_set, score=score, meta=meta,
+                            title=f"Analysis of {len(records)} bag(s)")
 
 
 def _bag_run(bag: str | Path) -> tuple[str, int]:

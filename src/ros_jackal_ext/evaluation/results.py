@@ -204,7 +204,7 @@ def worlds_of(paths: PathSet) -> dict[str, World]:
     return {w: load_world(resolve_world(w)) for w in dict.fromkeys(p.world for p in paths.paths)}
 
 
-def write_result_dir(out: str | Path, records: Sequence[RunRecord], paths: PathSet,
+def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: PathSet,
                      score: ScoreConfig, meta: Mapping[str, Any], title: str) -> list[Row]:
     """Write the whole result directory (see module docstring) for ``records``, in their order.
 
@@ -212,8 +212,8 @@ def write_result_dir(out: str | Path, records: Sequence[RunRecord], paths: PathS
     records do (a bag has no return).
 
     Args:
-        out: the directory (created if missing).
         records: the runs, in the order the tables list them.
+        out: the directory (created if missing).
         paths: the path set the runs drove; figures are drawn for the paths with runs.
         score: the preset the rows are scored with.
         meta: settings written to meta.json and the head of results.md (``paths`` and
