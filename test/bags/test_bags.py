@@ -10,7 +10,7 @@ from ros_jackal_ext.bags.reader import read_bag
 from ros_jackal_ext.bags.recorder import BagRecorder, typestore
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, analyze_bags, evaluate
-from ros_jackal_ext.evaluation.metrics import Episode, measure
+from ros_jackal_ext.evaluation.metrics import RunSamples, measure
 from ros_jackal_ext.sim.geometry import Pose2D
 
 ROS_ENV = {**os.environ, "PATH": "/usr/bin:" + os.environ.get("PATH", "")}
@@ -124,7 +124,7 @@ def test_reads_a_gazebo_style_recording(tmp_path):
     run = read_bag(bag, goal=(5.0, 0.0))
     assert run.poses.shape == (301, 3)
     assert run.times[0] == 0.0
-    m = measure(Episode(run.times, run.poses, run.collided, run.goal), success_radius=0.5)
+    m = measure(RunSamples(run.times, run.poses, run.collided, run.goal), success_radius=0.5)
     assert m.collisions == 2
     assert m.reached
     assert m.time_s == pytest.approx(4.52)  # first sample within 0.5 m: x = 4.52

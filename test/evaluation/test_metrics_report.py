@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.metrics import Episode, collision_starts, measure
+from ros_jackal_ext.evaluation.metrics import RunSamples, collision_starts, measure
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.evaluation.results import read_csv, result_row, summary, write_csv
 from ros_jackal_ext.evaluation.score import preset
@@ -18,10 +18,10 @@ def test_collision_events_are_rising_edges_or_gaps():
 def test_measure_cuts_at_arrival():
     times = np.arange(6) * 0.2
     poses = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [2.9, 0, 0], [2, 0, 0.0]])
-    m = measure(Episode(times, poses, np.zeros(6, bool), (3.0, 0.0)), success_radius=0.5)
+    m = measure(RunSamples(times, poses, np.zeros(6, bool), (3.0, 0.0)), success_radius=0.5)
     assert (m.reached, m.steps, m.distance, m.time_s) == (True, 3, 3.0, pytest.approx(0.6))
-    with pytest.raises(ConfigError, match="Episode: shapes"):
-        Episode(times, poses[:, :2], np.zeros(6, bool), (0.0, 0.0))
+    with pytest.raises(ConfigError, match="RunSamples: shapes"):
+        RunSamples(times, poses[:, :2], np.zeros(6, bool), (0.0, 0.0))
 
 
 def test_summary_reproduces_table_4_8_from_table_4_6():
@@ -43,7 +43,7 @@ def test_row_round_trips_through_csv(tmp_path):
     path = TestPath("p", (0, 0, 0), (10, 0), 10.0, "race")
     times = np.arange(3) * 5.0
     poses = np.array([[0, 0, 0], [5, 0, 0], [9.8, 0, 0.0]])
-    m = measure(Episode(times, poses, np.array([False, True, False]), (10.0, 0.0)), 0.5)
+    m = measure(RunSamples(times, poses, np.array([False, True, False]), (10.0, 0.0)), 0.5)
     row = result_row(path, 0, m, preset("thesis"), 1.5)
     assert (row["score"], row["collisions"], row["reached"], row["spl"]) == (
         "89.00", "1", "yes", "1.0000")

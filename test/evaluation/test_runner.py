@@ -69,10 +69,10 @@ def test_runs_continue_after_collisions_until_a_stop_rule(tiny_policy):
                       success_radius=0.5)
     m = record.metrics
     assert m.time_s == pytest.approx(6.0) or m.collisions > score.max_collisions or m.reached
-    assert m.steps == len(record.episode.times) - 1
+    assert m.steps == len(record.samples.times) - 1
     assert record.plan.shape[1] == 2
     assert len(record.plan) > 2  # the planner was used
-    np.testing.assert_allclose(record.episode.poses[0], path.start)
+    np.testing.assert_allclose(record.samples.poses[0], path.start)
 
 
 @pytest.mark.parametrize("lookahead", [1.0, 3.0])

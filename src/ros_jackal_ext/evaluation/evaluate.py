@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.metrics import Episode, RunRecord, measure
+from ros_jackal_ext.evaluation.metrics import RunRecord, RunSamples, measure
 from ros_jackal_ext.evaluation.paths import PathSet, TestPath, format_paths, load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.results import Row, write_result_dir
@@ -90,7 +90,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                 finally:
                     if recorder is not None:
                         recorder.close()
-                clock += float(record.episode.times[-1]) + 1.0
+                clock += float(record.samples.times[-1]) + 1.0
                 records.append(record)
     finally:
         env.close()
@@ -150,17 +150,17 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
     for bag in bags:
         name, run = _bag_run(bag)
         data = read_bag(bag, goal)
-        episode = Episode(data.times, data.poses, data.collided, data.goal)
+        samples = RunSamples(data.times, data.poses, data.collided, data.goal)
         if name in known:
             path = known[name]
         elif graph is not None:
-            x, y, yaw = (float(v) for v in episode.poses[0])
-            best = graph.shortest_path((x, y), episode.goal)
-            path = TestPath(name, (x, y, yaw), episode.goal, best.length, str(world))
+            x, y, yaw = (float(v) for v in samples.poses[0])
+            best = graph.shortest_path((x, y), samples.goal)
+            path = TestPath(name, (x, y, yaw), samples.goal, best.length, str(world))
         else:
             msg = f"expected a path named {name!r} in {paths_file}, got none"
             raise ConfigError(msg, where=bag, field="name")
-        records.append(RunRecord(path, run, episode, measure(episode, success_radius), None,
+        records.append(RunRecord(path, run, samples, measure(samples, success_radius), None,
                                  data.plan))
     order = {name: k for k, name in enumerate(known)}
     records.sort(key=lambda r: (order.get(r.path.name, len(order)), _natural(r.path.name), r.run))

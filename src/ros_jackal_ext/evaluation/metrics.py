@@ -1,7 +1,7 @@
 """Per-run metrics from a sampled trajectory: the one definition shared by live runs and bags.
 
 A run is the sequence of control-step samples (time, pose, collided). The live runner and the bag
-reader both build an :class:`Episode` and call :func:`measure`, so a bag's numbers equal the
+reader both build :class:`RunSamples` and call :func:`measure`, so a bag's numbers equal the
 run's that recorded it by construction, and a bag from ``rosbag record`` is measured the same way.
 
 * **distance**: the polyline length of the sampled positions (odometry), m.
@@ -27,15 +27,19 @@ import numpy as np
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.paths import TestPath
 
-__all__ = ["Episode", "RunMetrics", "RunRecord", "collision_starts", "measure"]
+__all__ = ["RunMetrics", "RunRecord", "RunSamples", "collision_starts", "measure"]
 
 COLLISION_GAP_S = 0.5
 """s; longer than a control step (0.2 s), far longer than Gazebo's contact-message period."""
 
 
 @dataclass(frozen=True)
-class Episode:
-    """One run's samples, first at the start pose. Shapes: times [N], poses [N, 3], collided [N]."""
+class RunSamples:
+    """One run's samples, first at the start pose. Shapes: times [N], poses [N, 3], collided [N].
+
+    (Not training's ``Episode``: that one holds observations, actions and rewards for the learner;
+    this one only where the robot was and when it touched something.)
+    """
 
     times: np.ndarray
     poses: np.ndarray
@@ -47,7 +51,7 @@ class Episode:
         if n == 0 or self.poses.shape != (n, 3) or self.collided.shape != (n,):
             msg = (f"expected times [N>0], poses [N, 3], collided [N], got {self.times.shape}, "
                    f"{self.poses.shape}, {self.collided.shape}")
-            raise ConfigError(msg, where="Episode", field="shapes")
+            raise ConfigError(msg, where="RunSamples", field="shapes")
 
 
 @dataclass(frozen=True)
@@ -72,7 +76,7 @@ class RunRecord:
 
     path: TestPath
     run: int
-    episode: Episode
+    samples: RunSamples
     metrics: RunMetrics
     episode_return: float | None
     """The sum of rewards; None for a run read from a bag (a bag holds no rewards)."""
@@ -91,14 +95,14 @@ def collision_starts(times: np.ndarray, collided: np.ndarray,
     return hits[~prev_hit | (gap > gap_s)]
 
 
-def measure(episode: Episode, success_radius: float,
+def measure(samples: RunSamples, success_radius: float,
             collision_gap_s: float = COLLISION_GAP_S) -> RunMetrics:
     """Metrics of one run, cut at the first sample within ``success_radius`` of the goal."""
-    xy = episode.poses[:, :2]
-    to_goal = np.hypot(xy[:, 0] - episode.goal[0], xy[:, 1] - episode.goal[1])
+    xy = samples.poses[:, :2]
+    to_goal = np.hypot(xy[:, 0] - samples.goal[0], xy[:, 1] - samples.goal[1])
     inside = np.flatnonzero(to_goal < success_radius)
     end = int(inside[0]) + 1 if inside.size else len(xy)
-    xy, times, collided = xy[:end], episode.times[:end], episode.collided[:end]
+    xy, times, collided = xy[:end], samples.times[:end], samples.collided[:end]
     starts = collision_starts(times, collided, collision_gap_s)
     distance = float(np.hypot(*np.diff(xy, axis=0).T).sum()) if end > 1 else 0.0
     # nanoseconds, as bag stamps: 400 steps of 0.2 s sum to 80.0000000000006 in floats

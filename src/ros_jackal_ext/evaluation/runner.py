@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
@@ -27,11 +27,14 @@ import numpy as np
 from ros_jackal_ext.envs.backends import Backend, Transition
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
-from ros_jackal_ext.evaluation.metrics import Episode, RunRecord, measure
+from ros_jackal_ext.evaluation.metrics import RunRecord, RunSamples, measure
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.evaluation.planner import GlobalPlanner, PlannerConfig
 from ros_jackal_ext.evaluation.score import ScoreConfig
 from ros_jackal_ext.sim.geometry import Pose2D, World
+
+if TYPE_CHECKING:  # rosbags loads only when bags are recorded
+    from ros_jackal_ext.bags.recorder import BagRecorder
 
 __all__ = ["CLOCK_START_S", "LocalGoal", "Tap", "bag_name", "make_eval_env", "run_path"]
 
@@ -129,7 +132,7 @@ def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig |
 class _StateLog:
     """Samples of one run, optionally mirrored into a bag as they happen."""
 
-    def __init__(self, recorder: Any, clock_s: float) -> None:
+    def __init__(self, recorder: BagRecorder | None, clock_s: float) -> None:
         self.recorder, self.clock_s = recorder, clock_s
         self.times: list[float] = []
         self.poses: list[Pose2D] = []
@@ -148,7 +151,8 @@ class _StateLog:
 
 def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[np.ndarray],
              np.ndarray], path: TestPath, run: int, score: ScoreConfig, *, seed: int,
-             success_radius: float, recorder: Any = None, clock_s: float = CLOCK_START_S
+             success_radius: float, recorder: BagRecorder | None = None,
+             clock_s: float = CLOCK_START_S
              ) -> RunRecord:
     """Drive one path once and measure it (see module docstring for the stop rules).
 
@@ -183,10 +187,10 @@ def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[n
         if (info["success"] or truncated or terminated or distance > max_distance
                 or collisions > score.max_collisions):
             break
-    episode = Episode(np.array(log.times), np.array(log.poses, dtype=np.float64),
+    samples = RunSamples(np.array(log.times), np.array(log.poses, dtype=np.float64),
                       np.array(log.collided), path.goal)
     plan = plan_of()
-    return RunRecord(path, run, episode, measure(episode, success_radius), total,
+    return RunRecord(path, run, samples, measure(samples, success_radius), total,
                      np.zeros((0, 2)) if plan is None else plan)
 
 
