@@ -58,7 +58,8 @@ def test_sample_paths_reuses_the_env_sampler_deterministically():
 def test_sample_paths_names_the_world_that_cannot_hold_the_task():
     from ros_jackal_ext.errors import TaskSamplingError
 
-    with pytest.raises(TaskSamplingError, match=r"race.world: task: expected a start/goal pair.*>= 4 m from every obstacle"):
+    with pytest.raises(TaskSamplingError,
+                       match=r"race.world: task: expected a start/goal pair.*>= 4 m from every"):
         sample_paths(["race"], SampleSpec(count=1, clearance=4.0))
 
 

@@ -90,7 +90,8 @@ def test_card_round_trip_on_a_tiny_model(run_logdir, tmp_path):
     assert loaded.training.commit == "abc123"
     assert loaded.training.config == "configs/td3_smoke.yaml"
     ev = loaded.evaluation
-    assert ev.n_tasks == 2 and ev.paths == str(paths)
+    assert ev.n_tasks == 2
+    assert ev.paths == str(paths)
     # the card test's check: a fresh evaluation of the shipped file agrees, a changed one does not
     fresh = summarize(evaluate_model(weights, paths, ev.preset, ev.planner), paths, ev.preset,
                       ev.planner)
@@ -194,3 +195,27 @@ def test_launch_files_turn_a_model_name_into_models_path(launch, model, expected
     value = params["/policy_node/policy"]
     assert value.endswith(expected)
     assert value.startswith("/") == (model is None or "/" not in model)
+
+
+def test_model_commands_from_the_cli(run_logdir, tmp_path, monkeypatch, capsys):
+    from ros_jackal_ext import paths as paths_module
+    from ros_jackal_ext.cli import main
+    from ros_jackal_ext.evaluation import model_card, shipping
+
+    logdir, paths = run_logdir
+    models = tmp_path / "models"
+    for module in (paths_module, model_card, shipping):
+        monkeypatch.setattr(module, "models_dir", lambda: models)
+    config = package_root() / "configs/td3_smoke.yaml"
+    assert main(["model", "card", "--run-logdir", str(logdir), "--config", str(config),
+                 "--name", "tiny", "--paths", str(paths), "--dtype", "bf16",
+                 "--commit", "abc"]) == 0
+    assert (models / "tiny.yaml").is_file()
+    assert main(["model", "list"]) == 0
+    assert "tiny" in capsys.readouterr().out
+    assert yaml.safe_load((models / "tiny.yaml").read_text())["dtype"] == "bf16"
+    assert main(["model", "check", "tiny"]) == 0
+    assert "tiny.yaml: current" in capsys.readouterr().out
+    assert main(["model", "card", "--run-logdir", str(logdir), "--config", str(config),
+                 "--name", "a/b", "--paths", str(paths)]) == 2
+    assert "--name: expected a bare name" in capsys.readouterr().err

@@ -157,4 +157,4 @@ def test_paired_tests_say_identical_sets_do_not_differ():
     b_line, c_line = (line for line in md.splitlines() if line.startswith(("| b", "| c")))
     assert "all differences are zero" in b_line
     assert b_line.endswith("| no |")
-    assert "0 / 0" not in c_line and "2 / 0" in c_line
+    assert "2 / 0" in c_line

@@ -5,6 +5,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from ros_jackal_ext.errors import WorldError
 from ros_jackal_ext.paths import configs_dir, resolve_world, worlds_dir
 from ros_jackal_ext.sim.sdf import load_world
 from ros_jackal_ext.sim.worldgen.custom import LAYOUTS, custom_world, interior
@@ -77,7 +78,7 @@ def test_no_training_config_names_a_heldout_world_or_seed(config: Path) -> None:
     for name in _world_files(data, []):
         try:
             path = resolve_world(name)
-        except Exception:  # noqa: S112  (not a world name: any other string)
+        except WorldError:  # not a world name: any other string
             continue
         assert path.resolve() not in heldout_files, (config, name)
 

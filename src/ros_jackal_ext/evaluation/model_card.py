@@ -40,6 +40,7 @@ import subprocess
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
 from ros_jackal_ext.errors import ConfigError
@@ -250,7 +251,7 @@ def training_facts(logdir: str | Path, config: str | Path, *, seed: int | None =
                          collision=round(collision, 4))
 
 
-def _read_json(path: Path) -> dict[str, object]:
+def _read_json(path: Path) -> dict[str, Any]:
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError as err:

@@ -89,13 +89,13 @@ def sample_paths(worlds: Sequence[str], spec: SampleSpec, *, name_prefix: str = 
             for _ in range(spec.max_redraws):
                 start_pose, goal_pose = sampler.sample(rng)
                 # the file keeps 3 decimals: compute the optimal distance for what it stores
-                start = tuple(round(v, 3) for v in (start_pose.x, start_pose.y, start_pose.yaw))
+                start = (round(start_pose.x, 3), round(start_pose.y, 3), round(start_pose.yaw, 3))
                 goal = (round(goal_pose.x, 3), round(goal_pose.y, 3))
                 ends = (Point(start[:2]), Point(goal))
                 if hull is not None and not all(hull.contains(q) for q in ends):
                     continue
                 try:
-                    length = graph.shortest_path(start[:2], goal).length
+                    length = graph.shortest_path((start[0], start[1]), goal).length
                 except TaskSamplingError:  # the 0.333 m disk cannot pass where 0.215 m can
                     continue
                 break
@@ -104,7 +104,7 @@ def sample_paths(worlds: Sequence[str], spec: SampleSpec, *, name_prefix: str = 
                        f"none in {spec.max_redraws} draws")
                 raise TaskSamplingError(msg, where=name, field="task")
             out.append(TestPath(
-                f"{name_prefix}{label}_{k + 1}", (start[0], start[1], start[2]), goal,
+                f"{name_prefix}{label}_{k + 1}", start, goal,
                 round(length, 3), name,
                 f"random task: {spec.min_distance:g}-{spec.max_distance:g} m apart, "
                 f"{spec.clearance:g} m clearance"))

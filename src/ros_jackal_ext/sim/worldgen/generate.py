@@ -107,7 +107,7 @@ def _split_yaml(seed: int) -> str:
     ids = np.random.default_rng([seed, 7]).permutation(BARN_COUNT)
     test = sorted(int(i) for i in ids[:BARN_TEST])
     train = sorted(int(i) for i in ids[BARN_TEST:])
-    body = yaml.safe_dump({
+    body: str = yaml.safe_dump({
         "start": {"x": BARN_START.x, "y": BARN_START.y, "yaw": BARN_START.yaw},
         "goal": {"x": BARN_GOAL[0], "y": BARN_GOAL[1]},
         "train": train,

@@ -21,7 +21,7 @@ import numpy as np
 
 from ros_jackal_ext.sim.geometry import World
 from ros_jackal_ext.sim.worldgen.builder import SceneBuilder
-from ros_jackal_ext.sim.worldgen.custom import HALF, LAYOUTS, MIXED
+from ros_jackal_ext.sim.worldgen.custom import HALF, LAYOUTS
 
 __all__ = ["HELDOUT_LAYOUTS", "HELDOUT_SEED", "NEW_STYLES", "heldout_world"]
 
@@ -96,7 +96,7 @@ HELDOUT_LAYOUTS: tuple[tuple[str, Layout], ...] = (
     (NEW_STYLES[0], _office), (NEW_STYLES[1], _warehouse),
     *((style, _training_layout(style)) for style in _TRAINING_STYLES),
 )
-"""heldout_k of worlds/heldout/ is built by layout k (six in new styles, four in training styles)."""
+"""heldout_k of worlds/heldout/ is built by layout k (six in new styles, four training styles)."""
 
 
 def heldout_world(index: int, seed: int = HELDOUT_SEED) -> World:
