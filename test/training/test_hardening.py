@@ -348,3 +348,32 @@ def test_resume_with_a_corrupt_run_json_takes_the_run_id_from_the_checkpoint(
     newest.mkdir()
     (newest / "state.json").write_text("{corrupt")
     assert ckpt.latest_checkpoint(tmp_path / "logs").name == "ckpt_0000000005"
+
+
+def test_a_symlinked_policy_folder_is_an_error_not_written_through(tmp_path: Path) -> None:
+    import torch
+
+    buffer = _buffer(tmp_path)
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    (outside / "actor_00000001.safetensors").write_bytes(b"someone else's")
+    buffer.policy_dir.symlink_to(outside)
+    for version in range(2, 4):  # publishing would also prune old versions out there
+        with pytest.raises(BufferError, match=r"policy: expected a directory \(not a symlink\)"):
+            buffer.publish_policy(Policy(version, {"w": torch.zeros(1)}, {}), keep=1)
+    assert sorted(p.name for p in outside.iterdir()) == ["actor_00000001.safetensors"]
+
+
+def test_a_corrupt_checkpoint_is_a_clear_error(tmp_path: Path) -> None:
+    from ros_jackal_ext.errors import ConfigError
+    from ros_jackal_ext.rl_algos.replay import ReplayBuffer
+    from ros_jackal_ext.rl_algos.td3 import TD3, TD3Config
+    from ros_jackal_ext.training import checkpoints as ckpt
+
+    td3 = TD3(TD3Config(hidden=8, buffer_size=100, bf16=False))
+    path = ckpt.save_checkpoint(tmp_path, td3, ReplayBuffer(100, (1, 724), 2, gamma=0.99,
+                                                            n_step=1),
+                                {"env_steps": 5, "run_id": RUN}, keep=2)
+    (path / "replay.safetensors").write_bytes(b"\x00" * 20)
+    with pytest.raises(ConfigError, match=r"expected complete model\.safetensors and replay"):
+        ckpt.load_checkpoint(path, td3)

@@ -55,7 +55,7 @@ _ACTOR_RE = re.compile(r"actor_(\d+)")
 _POLICY_RE = re.compile(r"actor_(\d+)\.safetensors")
 JSON_LIMIT = 1 << 20
 """The learner's and actors' JSON files are tiny; a bigger one is not theirs (never read whole)."""
-POLICY_LIMIT = 1 << 30
+POLICY_LIMIT = 256 << 20
 """Largest weights file an actor reads (the thesis actor is a few MB)."""
 
 

@@ -172,10 +172,15 @@ def load_checkpoint(path: str | Path, td3: TD3) -> Checkpoint:
     """
     folder = Path(path)
     meta = _read_meta(folder)
-    tensors = safetensors.torch.load_file(str(folder / "model.safetensors"))
+    try:
+        tensors = safetensors.torch.load_file(str(folder / "model.safetensors"))
+        arrays = safetensors.numpy.load_file(str(folder / "replay.safetensors"))
+    except (OSError, safetensors.SafetensorError) as err:
+        msg = (f"expected complete model.safetensors and replay.safetensors, got {err}; move "
+               "this checkpoint aside to resume from the one before it")
+        raise ConfigError(msg, where=folder) from err
     torch.set_rng_state(tensors.pop("torch_rng"))
     td3.load_state_tensors(tensors, meta["td3"])
-    arrays = safetensors.numpy.load_file(str(folder / "replay.safetensors"))
     replay = ReplayBuffer.from_state(arrays)
     expected = (td3.config.buffer_size, (td3.config.stack_frame, td3.config.obs_dim))
     if (replay.capacity, replay.obs_shape) != expected:
