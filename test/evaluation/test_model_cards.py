@@ -30,8 +30,16 @@ SHIPPED = shipped_cards()
 
 
 @pytest.mark.parametrize("card_file", SHIPPED, ids=lambda p: p.stem)
+def test_shipped_card_is_valid_and_names_its_weights(card_file):
+    card = load_card(card_file)  # schema, consistency and the weights' SHA-256
+    assert (package_root() / card.evaluation.paths).is_file()
+    assert (package_root() / card.training.config).is_file()
+
+
+@pytest.mark.slow  # one evaluate per shipped model (seconds per task; 10-path sets keep it short)
+@pytest.mark.parametrize("card_file", SHIPPED, ids=lambda p: p.stem)
 def test_shipped_model_matches_its_card(card_file, tmp_path):
-    card = load_card(card_file)  # also checks the weights' SHA-256
+    card = load_card(card_file)
     ev = card.evaluation
     paths = package_root() / ev.paths
     rows = evaluate_model(card_file.with_name(card.weights), paths, ev.preset, ev.planner,
