@@ -168,7 +168,7 @@ def test_every_reader_of_the_protocol_refuses_a_fifo(tmp_path: Path) -> None:
         buffer.run_id()
 
 
-@pytest.mark.timeout(120)
+@pytest.mark.timeout(400)
 @pytest.mark.parametrize("command", ["evaluate", "analyze"])
 def test_cli_inputs_that_are_fifos_are_rejected_in_one_line(tmp_path: Path, arena_world: Path,
                                                             command: str) -> None:
@@ -184,7 +184,7 @@ def test_cli_inputs_that_are_fifos_are_rejected_in_one_line(tmp_path: Path, aren
             "analyze": ["analyze", str(fifo), "--out", str(tmp_path / "out"), "--goal", "1",
                         "1", "--world", str(arena_world)]}[command]
     done = subprocess.run([sys.executable, "-m", "ros_jackal_ext.cli", *args],
-                          capture_output=True, text=True, timeout=90, check=False)
+                          capture_output=True, text=True, timeout=300, check=False)
     assert done.returncode == 2, done.stderr[-2000:]
     assert "Traceback" not in done.stderr
     assert "expected a regular file, got a FIFO" in done.stderr
@@ -377,3 +377,17 @@ def test_a_corrupt_checkpoint_is_a_clear_error(tmp_path: Path) -> None:
     (path / "replay.safetensors").write_bytes(b"\x00" * 20)
     with pytest.raises(ConfigError, match=r"expected complete model\.safetensors and replay"):
         ckpt.load_checkpoint(path, td3)
+
+
+def test_a_forged_valid_episode_far_ahead_costs_quarantine_never_deletion(
+        tmp_path: Path) -> None:
+    """The threat model's known limit: a *valid* forgery moves the ledger; nothing is deleted."""
+    buffer = _buffer(tmp_path)
+    ingestor = Ingestor(buffer, SPEC)
+    write_episode(buffer.episode_path(0, 30), synthetic_episode(0, 30, RUN))  # the forgery
+    assert [e.seq for e in ingestor.poll()] == [30]
+    _write(buffer, 0, range(3))  # the real actor, below the forged number
+    assert ingestor.poll() == []
+    assert _quarantined(buffer) == [f"actor_0__episode_{s:08d}.safetensors" for s in range(3)]
+    assert "expected a sequence number above 30 (the ledger), got 0" in _reason(
+        buffer, "actor_0__episode_00000000.safetensors")

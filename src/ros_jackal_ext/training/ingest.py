@@ -43,9 +43,11 @@ class Ingestor:
             for _seq, path in self.buffer.ingested(actor):  # its transitions are not in the buffer
                 path.replace(self.buffer.actor_dir(actor) / path.name)
             for seq, path in self.buffer.pending(actor):
-                if seq <= high:
-                    log.warning("dropping %s: already in the checkpoint (seq <= %d)", path, high)
-                    path.unlink(missing_ok=True)
+                if seq <= high:  # kept in quarantine, not deleted: it may be someone's data
+                    msg = f"expected a sequence number above {high}, got {seq}: the " \
+                          "checkpoint holds that number already"
+                    self.buffer.quarantine(path, str(BufferError(msg, where=path, field="seq")))
+                    self.quarantined += 1
         self.buffer.write_ledger(self.ledger)
 
     def poll(self, max_steps: int | None = None) -> list[Episode]:
@@ -83,9 +85,10 @@ class Ingestor:
 
     def _take(self, actor: int, seq: int, path: Path) -> Episode | None:
         high = self.ledger.get(actor, -1)
-        if seq <= high:
-            log.warning("dropping %s: sequence number %d already consumed", path, seq)
-            path.unlink(missing_ok=True)  # unlink never opens: safe on a FIFO or a link
+        if seq <= high:  # quarantined rather than deleted: the learner never deletes a pending file
+            msg = f"expected a sequence number above {high} (the ledger), got {seq}: consumed"
+            self.buffer.quarantine(path, str(BufferError(msg, where=path, field="seq")))
+            self.quarantined += 1
             return None
         try:
             if not is_regular(path):  # FIFO, symlink, device, folder: never opened
