@@ -166,9 +166,12 @@ class RosBackend:
         self._set_state = rospy.ServiceProxy("/gazebo/set_model_state", msgs.SetModelState)
         self._get_state = rospy.ServiceProxy("/gazebo/get_model_state", msgs.GetModelState)
         node = opts.node.rstrip("/")
-        self._has_count = any(t == "/collision_count" for t, _ in rospy.get_published_topics())
-        self._self_pausing = rospy.get_param(f"{node}/realtime", True) is False
-        self._node_period = rospy.get_param(f"{node}/lockstep_period", None)
+        topics = self._master("get_published_topics", rospy.get_published_topics)
+        self._has_count = any(t == "/collision_count" for t, _ in topics)
+        self._self_pausing = self._master(f"{node}/realtime", rospy.get_param,
+                                          f"{node}/realtime", True) is False
+        self._node_period = self._master(f"{node}/lockstep_period", rospy.get_param,
+                                         f"{node}/lockstep_period", None)
         self._wait_for_subscribers()
         self._connected = True
 
@@ -203,9 +206,9 @@ class RosBackend:
         if not self._connected:
             self._connect(path)
         node = self.options.node.rstrip("/")
-        running = rospy.get_param(f"{node}/world_path", None)
+        running = self._master(f"{node}/world_path", rospy.get_param, f"{node}/world_path", None)
         if running is not None and Path(running) != path:
-            rospy.set_param(f"{node}/world", str(path))
+            self._master(f"{node}/world", rospy.set_param, f"{node}/world", str(path))
             answer = self._call(rospy.ServiceProxy(f"{node}/load_world", Trigger), "load_world",
                                 timeout=max(self.options.timeout_s, self._startup_wait()))
             if not answer.success:
@@ -308,13 +311,23 @@ class RosBackend:
         reconnects.
         """
         service = getattr(proxy, "resolved_name", None) or name
+        return self._bounded(proxy, service, args, timeout,
+                             on_timeout=proxy.close if getattr(proxy, "persistent", False)
+                             else None)
+
+    def _master(self, what: str, func: Callable[..., Any], *args: Any) -> Any:
+        """A parameter-server or master query with the same deadline (XML-RPC has none)."""
+        return self._bounded(func, f"ROS master ({what})", args, None)
+
+    def _bounded(self, func: Callable[..., Any], service: str, args: tuple[Any, ...],
+                 timeout: float | None, on_timeout: Callable[[], None] | None = None) -> Any:
         limit = self.options.timeout_s if timeout is None else timeout
         outcome: dict[str, Any] = {}
         done = threading.Event()
 
         def call() -> None:
             try:
-                outcome["answer"] = proxy(*args)
+                outcome["answer"] = func(*args)
             except BaseException as err:  # handed to the caller's thread below
                 outcome["error"] = err
             finally:
@@ -324,8 +337,8 @@ class RosBackend:
         end = time.monotonic() + limit
         while not done.wait(min(0.1, max(end - time.monotonic(), 0.0))):
             if time.monotonic() >= end or self._launch_died():
-                if getattr(proxy, "persistent", False):
-                    proxy.close()
+                if on_timeout is not None:
+                    on_timeout()
                 msg = (f"{service}: expected an answer within {limit:g} s, got none (is the "
                        "node hung or gone?)")
                 raise self._error(msg)
