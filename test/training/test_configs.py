@@ -40,3 +40,15 @@ def test_thesis_code_variant_differs_only_in_the_success_radius() -> None:
     code = load_run_config(configs_dir() / "td3_extended_thesis_code.yaml")
     assert code.env.kwargs.pop("success_radius") == 2.0
     assert code == text
+
+
+def test_fast_config_keeps_the_thesis_task_and_window() -> None:
+    """td3_extended_fast.yaml may change the learner, never what is learned or how it is scored."""
+    thesis = load_run_config(configs_dir() / "td3_extended.yaml")
+    fast = load_run_config(configs_dir() / "td3_extended_fast.yaml")
+    assert fast.env == thesis.env  # worlds, seed, every env.kwargs value
+    assert fast.training.stats_window == thesis.training.stats_window == 300
+    assert fast.actors.num_actors == thesis.actors.num_actors == 6
+    assert (fast.td3.obs_dim, fast.td3.action_dim, fast.td3.stack_frame) == (724, 2, 1)
+    assert (fast.td3.gamma, fast.td3.n_step) == (thesis.td3.gamma, thesis.td3.n_step)
+    assert fast.td3 != thesis.td3  # it is a different learner
