@@ -50,8 +50,11 @@ from ros_jackal_ext.training.learner import progress_path
 MAX_STEPS = 1000
 EVENTS = ("kill_actor", "kill_learner", "stray_ahead", "truncated_copy", "fifo", "symlink_fifo",
           "symlink_outside", "folder", "garbage_state", "garbage_ledger", "fill_disk")
-RUN_TIMEOUT_S = 420.0
-EXIT_TIMEOUT_S = 120.0
+STALL_S = 300.0
+"""A schedule has hung when neither env steps, episode files nor the processes' logs advance for
+this long (a busy machine slows a run down, but a hung process also stops logging)."""
+RUN_TIMEOUT_S = 3600.0
+EXIT_TIMEOUT_S = 300.0
 FULL_DISK_LINES = ("expected free space to write", "expected a writable file system")
 
 
@@ -235,7 +238,7 @@ class Chaos:
     # ------------------------------------------------------------------ the run
     def run(self) -> Outcome:
         started = time.monotonic()
-        witness = Witness(self.buffer_path)
+        witness = self.witness = Witness(self.buffer_path)
         witness.start()
         # every schedule kills both kinds of process and fills the disk once; the rest is drawn
         core = ["kill_actor", "kill_learner", *(["fill_disk"] if self.fill_possible else [])]
@@ -266,10 +269,16 @@ class Chaos:
 
     def _loop(self, schedule: list[tuple[int, str]], started: float) -> None:
         assert self.learner is not None
+        progress, progressed_at = (-1, -1, -1), time.monotonic()
         while True:
-            if time.monotonic() - started > RUN_TIMEOUT_S:
-                pytest.fail(f"seed {self.seed}: no finish after {RUN_TIMEOUT_S} s at "
-                            f"{self.env_steps()} steps:\n{self._tail('learner')}")
+            logged = sum(p.stat().st_size for p in self.logs.iterdir())
+            now = (self.env_steps(), len(self.witness.seen), logged)
+            if now != progress:
+                progress, progressed_at = now, time.monotonic()
+            if time.monotonic() - progressed_at > STALL_S or \
+                    time.monotonic() - started > RUN_TIMEOUT_S:
+                pytest.fail(f"seed {self.seed}: hung at {now[0]} steps, {now[1]} episodes:\n"
+                            f"{self._tail('learner')}")
             if self.ballast is not None and time.monotonic() >= self.free_at:
                 self.ballast.unlink()
                 self.ballast = None
