@@ -239,7 +239,7 @@ _META_TYPES: dict[str, type | tuple[type, ...]] = {
 
 def _parse_meta(text: str, file: Path) -> dict[str, Any]:
     try:
-        meta = json.loads(text)
+        meta: Any = json.loads(text)
     except json.JSONDecodeError as err:
         msg = f"expected JSON metadata, got {err}"
         raise BufferError(msg, where=file, field="episode") from err
@@ -257,7 +257,8 @@ def _parse_meta(text: str, file: Path) -> dict[str, Any]:
         if not is_number or not math.isfinite(value):
             _fail(file, f"episode.info.{key}", "a finite number", repr(value))
     meta["info"] = {k: float(info[k]) for k in INFO_KEYS}
-    return meta
+    checked: dict[str, Any] = meta
+    return checked
 
 
 def _check_arrays(arrays: dict[str, np.ndarray], spec: EpisodeSpec, file: Path) -> None:
