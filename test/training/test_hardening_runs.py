@@ -169,3 +169,15 @@ def cli_args() -> list[str]:
     import sys
 
     return [sys.executable, "-m", "ros_jackal_ext.cli"]
+
+
+@pytest.mark.timeout(300)
+def test_train_with_a_read_only_logdir_exits_with_one_line(tmp_path: Path, small_tmpfs: Path,
+                                                          arena_world: Path) -> None:
+    config = _config(tmp_path, arena_world)
+    subprocess.run(["mount", "-o", "remount,ro", str(small_tmpfs)], check=True)
+    code, out = _train("--config", str(config), "--buffer", str(tmp_path / "buffer"),
+                       "--logdir", str(small_tmpfs / "logs"), timeout=240)
+    assert code == 2, out[-3000:]
+    assert "Traceback" not in out
+    assert "expected a writable file system, got a read-only one" in out

@@ -58,8 +58,12 @@ class Supervisor:
         self._finished: set[int] = set()
 
     def _spawn(self, args: Sequence[str], log_name: str) -> subprocess.Popen[bytes]:
-        self.log_dir.mkdir(parents=True, exist_ok=True)
-        with (self.log_dir / log_name).open("ab") as log_file:
+        from ros_jackal_ext.training.buffer_dir import storage_errors
+
+        with storage_errors(self.log_dir):  # a read-only or full logdir: one line, no traceback
+            self.log_dir.mkdir(parents=True, exist_ok=True)
+            log_file = (self.log_dir / log_name).open("ab")
+        with log_file:
             return subprocess.Popen([sys.executable, "-m", "ros_jackal_ext.cli", *args],
                                     stdout=log_file, stderr=subprocess.STDOUT,
                                     start_new_session=True, preexec_fn=_die_with_parent)
