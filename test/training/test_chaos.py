@@ -16,7 +16,8 @@ the content alive whatever the learner deletes). At the end every real episode m
 final checkpoint's replay buffer exactly once, or still pending in its actor's folder, by content
 hash; no real episode may be quarantined; and every process must have exited by itself.
 
-CI runs 3 schedules; ``ROS_JACKAL_EXT_LONG=1`` adds the 20-schedule run (marker ``long``), whose
+CI runs 3 schedules; ``ROS_JACKAL_EXT_LONG=1`` adds the 20-schedule run (marker ``long``; seeds
+100-119, or ``ROS_JACKAL_EXT_CHAOS_SEEDS=first-last`` to split it over parallel runs), whose
 result table is in docs/buffer_protocol.md.
 """
 
@@ -417,8 +418,10 @@ def test_chaos_schedule_loses_nothing_and_nothing_hangs(tmp_path: Path, arena_wo
 @pytest.mark.skipif(not os.environ.get("ROS_JACKAL_EXT_LONG"),
                     reason="the 20-schedule chaos run: set ROS_JACKAL_EXT_LONG=1")
 def test_chaos_twenty_schedules(tmp_path: Path, arena_world: Path) -> None:
+    first, last = (int(v) for v in os.environ.get("ROS_JACKAL_EXT_CHAOS_SEEDS",
+                                                  "100-119").split("-"))  # split across runs
     outcomes = [run_schedule(tmp_path / f"chaos_{seed}", arena_world, seed)
-                for seed in range(100, 120)]
+                for seed in range(first, last + 1)]
     table = _report(outcomes)
     out = os.environ.get("ROS_JACKAL_EXT_CHAOS_TABLE")
     if out:
