@@ -74,7 +74,8 @@ def run_logdir(tiny_policy, tmp_path_factory):
     (logdir / "checkpoints" / "ckpt_0000012288").mkdir(parents=True)
     (logdir / "policy.safetensors").write_bytes(tiny_policy.read_bytes())
     (logdir / "progress.json").write_text(json.dumps(
-        {"phase": "finished", "env_steps": 12288, "success": 0.25, "collision": 0.5}))
+        {"phase": "finished", "env_steps": 12288, "success": 0.25, "collision": 0.5,
+         "wall_s": 70.0, "thresholds": {"0.5": None, "0.2": {"env_steps": 8192, "wall_s": 40.5}}}))
     (logdir / "checkpoints" / "ckpt_0000012288" / "state.json").write_text(json.dumps(
         {"checkpoint_version": 1, "learner": {"env_steps": 12288, "wall_s": 61.34}}))
     paths = logdir.parent / "tiny_paths.yaml"
@@ -95,6 +96,10 @@ def test_card_round_trip_on_a_tiny_model(run_logdir, tmp_path):
     assert loaded == card
     assert (loaded.training.env_steps, loaded.training.wall_time_s) == (12288, 61.3)
     assert (loaded.training.success, loaded.training.collision) == (0.25, 0.5)
+    assert loaded.training.thresholds == {"0.5": None, "0.2": {"env_steps": 8192, "wall_s": 40.5}}
+    from ros_jackal_ext.training.config import load_run_config  # no buffer/config.yaml here
+
+    assert loaded.training.seed == load_run_config(package_root() / "configs/td3_smoke.yaml").seed
     assert loaded.training.commit == "abc123"
     assert loaded.training.config == "configs/td3_smoke.yaml"
     ev = loaded.evaluation
@@ -227,3 +232,20 @@ def test_model_commands_from_the_cli(run_logdir, tmp_path, monkeypatch, capsys):
     assert main(["model", "card", "--run-logdir", str(logdir), "--config", str(config),
                  "--name", "a/b", "--paths", str(paths)]) == 2
     assert "--name: expected a bare name" in capsys.readouterr().err
+
+
+def test_seed_comes_from_the_runs_own_config(run_logdir, tmp_path):
+    from ros_jackal_ext.evaluation.model_card import training_facts
+
+    logdir, _ = run_logdir
+    run = tmp_path / "seed_3"
+    (run / "buffer").mkdir(parents=True)
+    (run / "logs").symlink_to(logdir, target_is_directory=True)
+    config = package_root() / "configs/td3_smoke.yaml"
+    data = yaml.safe_load(config.read_text())
+    data["td3"]["seed"] = data["env"]["seed"] = 3  # what train --seed 3 writes
+    (run / "buffer" / "config.yaml").write_text(yaml.safe_dump(data))
+    facts = training_facts(run / "logs", config, commit="abc")
+    assert facts.seed == 3
+    assert training_facts(run / "logs", config, seed=7, commit="abc").seed == 7
+    assert facts.wall_time_s == 61.3  # the stop's checkpoint wins over progress.json's 70.0

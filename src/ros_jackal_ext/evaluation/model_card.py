@@ -61,11 +61,14 @@ class TrainingFacts:
 
     config: str = spec(doc="run config file, relative to the package root")
     commit: str = spec(doc="git commit of the code that trained the model")
-    seed: int = spec(low=0, doc="td3.seed of the run (train --seed)")
+    seed: int = spec(low=0, doc="td3.seed of the run (train --seed N sets it)")
     env_steps: int = spec(low=0, doc="env steps at the stop (progress.json)")
     wall_time_s: float = spec(low=0.0, doc="training wall time (s, newest checkpoint's wall_s)")
     success: float = spec(low=0.0, high=1.0, doc="training success rate at the stop")
     collision: float = spec(low=0.0, high=1.0, doc="training collision rate at the stop")
+    thresholds: dict[str, Any] = spec(  # noqa: RUF009  (spec builds a field)
+        default_factory=dict, doc="first full-window crossing of each success level: "
+        "{level: {env_steps, wall_s} or null} (progress.json)")
 
 
 @dataclass(frozen=True)
@@ -215,9 +218,11 @@ def training_facts(logdir: str | Path, config: str | Path, *, seed: int | None =
                    commit: str | None = None) -> TrainingFacts:
     """Training facts of a run, read rather than typed in.
 
-    progress.json gives steps, success and collision at the stop; the newest checkpoint's
-    state.json the wall time; the config the seed (unless ``seed``); git the commit (unless
-    ``commit``).
+    progress.json gives steps, success, collision and the 50/80/90/95 % crossings at the stop;
+    the newest checkpoint (the one written at the stop) the wall time, else progress.json's.
+    The seed is ``seed``, else the run's own config (``LOGDIR/../buffer/config.yaml``, where
+    ``train`` keeps it, with ``--seed`` applied), else the config file's td3.seed; the commit is
+    ``commit``, else git HEAD.
 
     Raises:
         ConfigError: a missing or malformed progress.json or checkpoint (named).
@@ -227,28 +232,32 @@ def training_facts(logdir: str | Path, config: str | Path, *, seed: int | None =
 
     root = Path(logdir)
     progress = _read_json(root / "progress.json")
-    run = load_run_config(config)
     ckpt = latest_checkpoint(root)
-    if ckpt is None:
-        msg = "expected a checkpoint (checkpoints/ckpt_*/state.json) for the wall time, got none"
-        raise ConfigError(msg, where=root, field="checkpoints")
-    state = _read_json(ckpt / "state.json").get("learner", {})
+    state = _read_json(ckpt / "state.json").get("learner", {}) if ckpt is not None else {}
     try:
         steps = int(progress["env_steps"])
-        wall = float(state["wall_s"])
+        wall = float(state["wall_s"] if "wall_s" in state else progress["wall_s"])
         success, collision = float(progress["success"]), float(progress["collision"])
     except (KeyError, TypeError, ValueError) as err:
-        msg = f"expected env_steps, success, collision and the checkpoint's wall_s, got {err!r}"
+        msg = (f"expected env_steps, success, collision and wall_s (here or in the newest "
+               f"checkpoint), got no {err}")
         raise ConfigError(msg, where=root / "progress.json") from err
-    if int(state.get("env_steps", steps)) != steps:
+    if ckpt is not None and int(state.get("env_steps", steps)) != steps:
         # progress.json is rewritten at the stop, right after the final checkpoint
         msg = (f"expected the newest checkpoint at the stop ({steps} env steps), got "
                f"{state.get('env_steps')} in {ckpt.name}: was the run stopped cleanly?")
         raise ConfigError(msg, where=ckpt, field="env_steps")
-    return TrainingFacts(config=repo_relative(config), commit=commit or git_commit(),
-                         seed=run.td3.seed if seed is None else seed, env_steps=steps,
-                         wall_time_s=round(wall, 1), success=round(success, 4),
-                         collision=round(collision, 4))
+    if seed is None:
+        own = root.parent / "buffer" / "config.yaml"
+        seed = load_run_config(own if own.is_file() else config).seed
+    thresholds = progress.get("thresholds") or {}
+    if not isinstance(thresholds, dict):
+        msg = f"expected a mapping, got {thresholds!r}"
+        raise ConfigError(msg, where=root / "progress.json", field="thresholds")
+    return TrainingFacts(config=repo_relative(config), commit=commit or git_commit(), seed=seed,
+                         env_steps=steps, wall_time_s=round(wall, 1),
+                         success=round(success, 4), collision=round(collision, 4),
+                         thresholds=thresholds)
 
 
 def _read_json(path: Path) -> dict[str, Any]:
@@ -270,6 +279,7 @@ _COMMENTS = {
     "weights": "file beside this card", "dtype": "storage dtype of the weights (loaded as fp32)",
     "sha256": "of the weights file", "cast_max_action_error": "normalised action units, vs fp32",
     "config": "run config", "commit": "git commit of the code that trained it",
+    "thresholds": "first crossing of each success level (300-episode window)",
     "seed": "td3.seed", "env_steps": "env steps at the stop", "wall_time_s": "s of training",
     "training.success": "training success rate at the stop (stats window)",
     "collision": "training collision rate at the stop",
@@ -288,14 +298,17 @@ def format_card(card: ModelCard, header: str = "") -> str:
 
     def emit(data: dict[str, object], indent: str, section: str) -> None:
         for key, value in data.items():
-            if isinstance(value, dict):
-                lines.append(f"{indent}{key}:")
-                emit(value, indent + "  ", f"{key}.")
+            name = key if key.isidentifier() else json.dumps(key)  # "0.5" stays a string key
+            nested = section.count(".") > 0 and section not in ("training.", "evaluation.")
+            comment = "" if nested else _COMMENTS.get(section + key, _COMMENTS.get(key, ""))
+            if isinstance(value, dict) and value:
+                lines.append(f"{indent}{name}:" + (f"  # {comment}" if comment else ""))
+                emit(value, indent + "  ", f"{section}{key}.")
                 continue
-            text = json.dumps(value) if not isinstance(value, list) else (
+            text = json.dumps(value) if not isinstance(value, list | dict) else "{}" if (
+                isinstance(value, dict)) else (
                 "[" + ", ".join(json.dumps(v) for v in value) + "]")
-            comment = _COMMENTS.get(section + key, _COMMENTS.get(key, ""))
-            lines.append(f"{indent}{key}: {text}" + (f"  # {comment}" if comment else ""))
+            lines.append(f"{indent}{name}: {text}" + (f"  # {comment}" if comment else ""))
 
     emit(to_dict(card), "", "")
     return "\n".join(lines) + "\n"
