@@ -114,6 +114,8 @@ def test_a_stop_json_is_stale_once_newer_weights_exist(tmp_path: Path) -> None:
     assert buffer.stop_requested()
     buffer.stop_path.write_text("{garbage")
     assert not buffer.stop_requested()  # reported, and no actor exits on it
+    buffer.stop_path.write_text(json.dumps({"policy_version": [1]}))
+    assert not buffer.stop_requested()
 
 
 # ---------------------------------------------------------------- 3: special files

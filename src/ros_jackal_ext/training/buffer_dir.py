@@ -271,13 +271,23 @@ class BufferDir:
         except FileNotFoundError:
             return False
         except BufferError as err:
-            log.warning("%s; ignoring it", err)
+            self._warn_once(f"{err}; ignoring it")
             return False
         stopped_at = data.get("policy_version") if isinstance(data, dict) else None
         if stopped_at is None:  # an older learner: no generation, always in force
             return True
+        if type(stopped_at) is not int:
+            self._warn_once(f"{self.stop_path}: policy_version: expected an integer, got "
+                            f"{stopped_at!r}; ignoring it")
+            return False
         latest = self.latest_policy_version()
-        return latest is None or int(stopped_at) >= latest
+        return latest is None or stopped_at >= latest
+
+    def _warn_once(self, message: str) -> None:
+        """Log a warning the first time only (polling loops would repeat it every 0.1 s)."""
+        if message not in self._warned:
+            self._warned.add(message)
+            log.warning("%s", message)
 
     # ----------------------------------------------------------------- policy
     def publish_policy(self, policy: Policy, *, keep: int = 3) -> None:
