@@ -45,9 +45,11 @@ def test_analyze_reads_rosbag_record_of_the_sim_node(tmp_path):
         procs.append(recorder)
         assert wait_until(lambda: Path(f"{bag}.active").exists(), 30.0)
         run(f"rostopic pub -1 /move_base_simple/goal geometry_msgs/PoseStamped '{GOAL}'", uri, 30)
-        # drive forward along the corridor for a while (wall time; the sim runs at 1x)
-        run("timeout 4 rostopic pub -r 10 /cmd_vel geometry_msgs/Twist "
-            "'{linear: {x: 0.5}}' || true", uri, 30)
+        # drive forward along the corridor for a while (wall time; the sim runs at 1x). Slowly
+        # and for long: on a loaded machine rostopic may take seconds to start publishing, and
+        # 12 s at 0.2 m/s still stays inside the 3 m the corridor leaves clear.
+        run("timeout 12 rostopic pub -r 10 /cmd_vel geometry_msgs/Twist "
+            "'{linear: {x: 0.2}}' || true", uri, 40)
         stop(recorder)
         procs.remove(recorder)
         assert bag.is_file()
@@ -58,7 +60,7 @@ def test_analyze_reads_rosbag_record_of_the_sim_node(tmp_path):
     (row,) = rows
     assert row["collisions"] == "0"
     assert row["reached"] == "no"
-    assert 0.3 < float(row["distance_m"]) < 3.0  # driven at 0.5 m/s for a few seconds
+    assert 0.3 < float(row["distance_m"]) < 3.0  # driven at 0.2 m/s for a few seconds
     assert float(row["time_s"]) > 0.5
     listed = list(csv.DictReader((tmp_path / "out" / "results.csv").open()))
     assert listed[0]["path"] == "recorded"
