@@ -32,7 +32,7 @@ env:
 td3:
   actor_lr: 3.0e-4              # thesis 1e-5: 30x, the usual TD3 rate (Fujimoto et al.); the
                                 # LayerNorms below keep it stable
-  critic_lr: 1.0e-3             # thesis 2e-5: a fast critic is what sets the pace early on
+  critic_lr: 3.0e-4             # thesis 2e-5: 15x (1e-3 learnt as fast early, then stalled)
   batch_size: 128
   gamma: 0.99
   tau: 0.005
@@ -40,15 +40,18 @@ td3:
   noise_clip: 0.5
   policy_freq: 2                # upstream update_actor_freq
   n_step: 4
-  exploration_noise_start: 0.1
-  exploration_noise_end: 0.0999
+  exploration_noise_start: 0.3  # thesis 0.1 -> 0.0999: wider exploration early finds detours
+  exploration_noise_end: 0.05   # (50 % success at 38-62k steps instead of 54-74k); linear over
+                                # max_steps, so 0.12 at 290k steps, where runs pass 90 %: the
+                                # success window is not flattered by less noise than the thesis's
   hidden: 128                   # thesis 512: 128-wide networks learnt faster per step here
                                 # (256 and 512 with these rates started slower) and update 4x
                                 # faster
   encoder_layers: 2
   head_layers: 2
-  laser_pool: 8                 # thesis 1 (raw 720 beams): the nearest return of each 3 deg
-                                # sector, 94 inputs instead of 724 (no obstacle is averaged away)
+  laser_pool: 4                 # thesis 1 (raw 720 beams): the nearest return of each 1.5 deg
+                                # sector, 184 inputs instead of 724 (no obstacle is averaged
+                                # away; 3 deg sectors narrowed gaps and passed 80 % later)
   layer_norm: true              # thesis none: LayerNorm before every hidden ReLU (as DroQ and
                                 # CrossQ); without it, runs at these rates stalled near 65 %
   stack_frame: 1
@@ -58,7 +61,7 @@ td3:
   bf16: false                   # thesis true: at 128 wide, casts cost more than bf16 saves
   seed: 14
 training:
-  max_steps: 600000             # env steps; 90 % comes well before (BENCHMARKS.md)
+  max_steps: 400000             # env steps (also the exploration schedule's length)
   pre_collect: 4096             # env steps before the first update
   collect_per_step: 1024        # thesis 4096: four times as many policy versions per env step
   update_per_step: 256          # ... keeping the thesis's update-to-data ratio of 0.25
