@@ -13,14 +13,18 @@ SIZES = NetSizes(obs_dim=7, stack_frame=3, action_dim=2, hidden=16, encoder_laye
 
 
 def plain_q(critic: TwinCritic, member: int, obs: torch.Tensor, act: torch.Tensor):
-    """The reference: one ordinary MLP per member, layer by layer with F.linear."""
-    h = obs.flatten(1)
+    """The reference: one ordinary MLP per member, layer by layer with F.linear (and
+    F.layer_norm before each hidden ReLU when the critic has LayerNorms)."""
+    h = features(obs, critic.sizes)
     layers = list(zip(critic.weights, critic.biases, strict=True))
     for i, (w, b) in enumerate(layers):
         if i == critic.n_encoder:
             h = torch.cat([h, act], dim=1)
         h = F.linear(h, w[member], b[member])
         if i < len(layers) - 1:
+            if critic.sizes.layer_norm:
+                h = F.layer_norm(h, (h.shape[1],), critic.norm_gains[i][member],
+                                 critic.norm_biases[i][member])
             h = torch.relu(h)
     return h.squeeze(1)
 
@@ -123,20 +127,6 @@ def test_pool_must_divide_the_beams():
         NetSizes(obs_dim=724, laser_pool=7)
 
 
-def plain_q_layer_norm(critic: TwinCritic, member: int, obs, act):
-    h = features(obs, critic.sizes)
-    layers = list(zip(critic.weights, critic.biases, strict=True))
-    for i, (w, b) in enumerate(layers):
-        if i == critic.n_encoder:
-            h = torch.cat([h, act], dim=1)
-        h = F.linear(h, w[member], b[member])
-        if i < len(layers) - 1:
-            h = F.layer_norm(h, (h.shape[1],), critic.norm_gains[i][member],
-                             critic.norm_biases[i][member])
-            h = torch.relu(h)
-    return h.squeeze(1)
-
-
 def test_layer_norm_twin_critic_equals_two_plain_layer_normed_mlps():
     torch.manual_seed(3)
     sizes = NetSizes(obs_dim=10, stack_frame=2, hidden=16, laser_beams=6, laser_pool=3,
@@ -151,7 +141,7 @@ def test_layer_norm_twin_critic_equals_two_plain_layer_normed_mlps():
     fused.sum().backward()
     grads = [p.grad.clone() for p in critic.parameters()]
     critic.zero_grad()
-    ref = torch.stack([plain_q_layer_norm(critic, m, obs, act) for m in range(2)])
+    ref = torch.stack([plain_q(critic, m, obs, act) for m in range(2)])
     ref.sum().backward()
     torch.testing.assert_close(fused, ref, rtol=1e-5, atol=1e-5)
     for got, want in zip(grads, [p.grad for p in critic.parameters()], strict=True):
