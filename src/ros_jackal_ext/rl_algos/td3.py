@@ -120,7 +120,7 @@ def resolve_device(name: str) -> torch.device:
 @torch.no_grad()
 def soft_update(target: nn.Module, source: nn.Module, tau: float) -> None:
     """Polyak averaging, target <- tau * source + (1 - tau) * target (eqs 2.9, 2.11)."""
-    target_params = list(target.parameters())
+    target_params: list[torch.Tensor] = list(target.parameters())
     torch._foreach_mul_(target_params, 1.0 - tau)
     torch._foreach_add_(target_params, list(source.parameters()), alpha=tau)
 

@@ -244,7 +244,8 @@ def _complete(root: Path) -> list[Path]:
 
 def numpy_rng_state(rng: np.random.Generator) -> dict[str, Any]:
     """The generator's state as JSON (PCG64's state is two big integers)."""
-    state: dict[str, Any] = rng.bit_generator.state
+    # numpy's stub types the getter as a Mapping; at run time it is a fresh dict
+    state: dict[str, Any] = rng.bit_generator.state  # type: ignore[assignment]
     return state
 
 

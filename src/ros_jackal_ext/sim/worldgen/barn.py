@@ -69,8 +69,9 @@ def barn_world(index: int, seed: int = 0, spec: BarnSpec | None = None,
     rng = np.random.default_rng([seed, 1000 + index])
     for _ in range(max_tries):
         rows, cols = np.nonzero(_grid(rng, spec))
-        field = [(FIELD_ORIGIN[0] + CELL * (c + 0.5), FIELD_ORIGIN[1] + CELL * (r + 0.5))
-                 for r, c in zip(rows, cols, strict=True)]
+        field: list[tuple[float, float]] = [
+            (FIELD_ORIGIN[0] + CELL * (c + 0.5), FIELD_ORIGIN[1] + CELL * (r + 0.5))
+            for r, c in zip(rows, cols, strict=True)]
         cylinders = tuple(Cylinder(f"unit_cylinder_{i}", x, y, RADIUS, LENGTH, z=LENGTH / 2,
                                    name="link::collision")
                           for i, (x, y) in enumerate(_pocket() + field))
