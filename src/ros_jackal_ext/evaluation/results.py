@@ -11,6 +11,10 @@ from bags) into:
 * ``DIR/meta.json``: which path file, preset and settings produced them, so ``compare`` can
   redraw the worlds.
 
+A protocol with its own columns (``barn``) passes ``extra``: per-run columns after
+:data:`COLUMNS` (a key of COLUMNS replaces that value instead, as BARN's ``success``), read back
+by :func:`read_csv` like the rest.
+
 Rows are formatted strings (fixed decimals) so that a live run and the analysis of its bag write
 byte-identical metric columns. ``return`` is empty for rows recomputed from bags (a bag holds no
 rewards). SD is the sample standard deviation (ddof = 1), which reproduces Table 4.8's time,
@@ -84,16 +88,17 @@ def result_row(path: TestPath, run: int, metrics: RunMetrics, config: ScoreConfi
 
 
 def write_csv(path: str | Path, rows: Sequence[Row]) -> None:
-    """Write rows (COLUMNS order) atomically."""
+    """Write rows (COLUMNS order, then any extra columns of the first row) atomically."""
     buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=COLUMNS, lineterminator="\n")
+    extra = [k for k in rows[0] if k not in COLUMNS] if rows else []
+    writer = csv.DictWriter(buffer, fieldnames=[*COLUMNS, *extra], lineterminator="\n")
     writer.writeheader()
     writer.writerows(rows)
     atomic_write_text(path, buffer.getvalue())
 
 
 def read_csv(path: str | Path) -> list[Row]:
-    """Read a results.csv; its header must be COLUMNS.
+    """Read a results.csv; its header must start with COLUMNS (a protocol may add columns).
 
     Raises:
         ConfigError: missing file or another header.
@@ -107,7 +112,7 @@ def read_csv(path: str | Path) -> list[Row]:
     except FileNotFoundError as err:
         msg = "file not found"
         raise ConfigError(msg, where=file) from err
-    if header != COLUMNS:
+    if header[:len(COLUMNS)] != COLUMNS:
         msg = f"expected columns {list(COLUMNS)}, got {list(header)}"
         raise ConfigError(msg, where=file, field="header")
     return rows
@@ -204,8 +209,15 @@ def worlds_of(paths: PathSet) -> dict[str, World]:
     return {w: load_world(resolve_world(w)) for w in dict.fromkeys(p.world for p in paths.paths)}
 
 
+FIGURE_RUNS = 10
+"""Most runs one path's figure draws when ``figure_order`` picks the worst."""
+
+
 def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: PathSet,
-                     score: ScoreConfig, meta: Mapping[str, Any], title: str) -> list[Row]:
+                     score: ScoreConfig, meta: Mapping[str, Any], title: str,
+                     extra: Sequence[Mapping[str, str]] | None = None,
+                     figure_order: str | None = None, notes: str = "",
+                     optimal: Mapping[str, np.ndarray] | None = None) -> list[Row]:
     """Write the whole result directory (see module docstring) for ``records``, in their order.
 
     Live runs and bag analyses both end here, so their directories differ only where their
@@ -219,11 +231,20 @@ def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: Pa
         meta: settings written to meta.json and the head of results.md (``paths`` and
             ``label`` are read back by ``compare``).
         title: the heading of results.md.
+        extra: per record, columns added after COLUMNS (a COLUMNS key replaces that value);
+            a protocol's own numbers (``barn``) without a second writer.
+        figure_order: a column; each figure then draws its path's runs lowest value (worst)
+            first, at most FIGURE_RUNS of them, so many runs stay readable.
+        notes: Markdown appended to results.md (a protocol's own summary tables).
+        optimal: per path name, the reference path to draw as "optimal path" (default: the
+            visibility graph's, evaluation.optimal).
 
     Returns:
         The CSV rows, one per record.
     """
     rows = [result_row(r.path, r.run, r.metrics, score, r.episode_return) for r in records]
+    if extra is not None:
+        rows = [{**row, **more} for row, more in zip(rows, extra, strict=True)]
     traces: dict[str, list[RunTrace]] = {}
     for r, row in zip(records, rows, strict=True):
         traces.setdefault(r.path.name, []).append(RunTrace(
@@ -232,7 +253,8 @@ def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: Pa
     directory.mkdir(parents=True, exist_ok=True)
     write_csv(directory / "results.csv", rows)
     settings = ", ".join(f"{k}: {v}" for k, v in meta.items())
-    atomic_write_text(directory / "results.md", results_markdown(rows, title, settings))
+    markdown = results_markdown(rows, title, settings)
+    atomic_write_text(directory / "results.md", markdown + (f"\n{notes}" if notes else ""))
     arrays: dict[str, np.ndarray] = {}
     for name, runs in traces.items():
         for k, trace in enumerate(runs):
@@ -244,11 +266,19 @@ def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: Pa
     atomic_write_bytes(directory / "trajectories.npz", buffer.getvalue())
     atomic_write_text(directory / "meta.json", json.dumps(dict(meta), indent=2) + "\n")
     worlds = worlds_of(paths)
-    best = {p.name: o.points for p, o in zip(paths.paths, optimal_paths(paths), strict=True)}
+    best = dict(optimal) if optimal is not None else {
+        p.name: o.points for p, o in zip(paths.paths, optimal_paths(paths), strict=True)}
+    shown = dict(traces)
+    if figure_order is not None:  # worst first, at most FIGURE_RUNS
+        for name in shown:
+            values = [float(row[figure_order]) for r, row in zip(records, rows, strict=True)
+                      if r.path.name == name]
+            order = sorted(range(len(values)), key=lambda k: values[k])[:FIGURE_RUNS]
+            shown[name] = [traces[name][k] for k in order]
     for path in paths.paths:
-        if path.name in traces:
+        if path.name in shown:
             plot_path(directory / f"{path.name}.png", worlds[path.world], path, best[path.name],
-                      traces[path.name], label=str(meta.get("label", "run")))
+                      shown[path.name], label=str(meta.get("label", "run")))
     if len(worlds) == 1:  # an overview like Fig. 4.1 when all paths share one world
         (world,) = worlds.values()
         plot_path_set(directory / "paths.png", world, paths.paths, best)

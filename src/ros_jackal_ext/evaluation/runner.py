@@ -108,19 +108,23 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
 
 
 def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,
-                  stack_frame: int, time_step: float = 0.2
+                  stack_frame: int, time_step: float = 0.2, *,
+                  success_radius: float | None = None
                   ) -> tuple[gym.Env[np.ndarray, np.ndarray], Tap]:
     """The env for evaluation: no collision cap, a step cap at the preset's time limit.
 
     With a ``planner`` config the policy sees the mapless planner's local goal (Experiment 2).
+    ``success_radius`` (m) is where the env ends a run at the goal (None: EnvConfig's 0.5 m;
+    the BARN protocol uses 1 m).
     """
     from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
     from ros_jackal_ext.envs.wrappers import StackFrame
 
     tap = Tap(backend)
     max_step = math.ceil(score.max_time_s / time_step - 1e-9)
+    radius: dict[str, Any] = {} if success_radius is None else {"success_radius": success_radius}
     base = MotionControlContinuousLaser(backend=tap, max_collision=2**31 - 1, max_step=max_step,
-                                        time_step=time_step, task="fixed")
+                                        time_step=time_step, task="fixed", **radius)
     env: gym.Env[np.ndarray, np.ndarray] = base
     if planner is not None:
         env = LocalGoal(env, tap, base.config, planner)
@@ -152,12 +156,14 @@ class _StateLog:
 def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[np.ndarray],
              np.ndarray], path: TestPath, run: int, score: ScoreConfig, *, seed: int,
              success_radius: float, recorder: BagRecorder | None = None,
-             clock_s: float = CLOCK_START_S
+             clock_s: float = CLOCK_START_S,
+             until: Callable[[Transition], bool] | None = None
              ) -> RunRecord:
     """Drive one path once and measure it (see module docstring for the stop rules).
 
     ``recorder`` is an open :class:`~ros_jackal_ext.bags.recorder.BagRecorder` or None;
-    ``clock_s`` the sim time its stamps start at.
+    ``clock_s`` the sim time its stamps start at. ``until`` is one more stop rule, shown every
+    transition from the reset's on (a protocol whose clock starts mid-run, as BARN's does).
     """
     options = {"world": path.world, "start": path.start, "goal": (*path.goal, 0.0)}
     obs, _ = env.reset(seed=seed, options=options)
@@ -166,6 +172,8 @@ def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[n
         recorder.goal(clock_s, *path.goal)
     assert tap.last is not None
     log.add(tap.last)
+    if until is not None:
+        until(tap.last)
     plan_of = _plan_source(env)
     recorded_plan: np.ndarray | None = None
     total, distance, collisions = 0.0, 0.0, 0
@@ -185,7 +193,7 @@ def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[n
         distance += math.hypot(tap.last.pose.x - last.x, tap.last.pose.y - last.y)
         collisions += int(tap.last.collided and not was_collided)
         if (info["success"] or truncated or terminated or distance > max_distance
-                or collisions > score.max_collisions):
+                or collisions > score.max_collisions or (until is not None and until(tap.last))):
             break
     samples = RunSamples(np.array(log.times), np.array(log.poses, dtype=np.float64),
                       np.array(log.collided), path.goal)

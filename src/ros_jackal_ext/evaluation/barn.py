@@ -1,0 +1,651 @@
+"""The BARN Challenge protocol (``ros_jackal_ext barn``): the challenge's own worlds and score.
+
+The protocol is the challenge's ``run.py`` and ``report_test.py`` (Daffan/the-barn-challenge):
+
+* start (-2.25, 3) facing +y (yaw 1.57), goal (-2.25, 13);
+* the clock starts when the robot is 0.1 m from its start (``run.py`` waits for it to move);
+  between two 0.2 s control samples the crossing is interpolated linearly (``run.py`` polls
+  at 100 Hz there), so a policy is not charged for the step in which it starts;
+* the run ends at the first sample that is collided (status ``collided``), 100 s or more after
+  the clock's start (``timeout``) or within 1 m of the goal (``succeeded``), in that order of
+  precedence, as ``run.py``'s loop and status test; a robot that never moves 0.1 m times out
+  100 s after the reset (``run.py`` would wait forever);
+* optimal length: the world's reference path (``path_files/path_<i>.npy``, grid cells, column 0
+  -> x) in metres, x = c * 0.15 - 0.075 - 4.5, y = r * 0.15 + 0.075 + 5, with the start
+  prepended and the goal appended; t_opt = length / 2 m/s;
+* metric = success * t_opt / clip(t, 2 t_opt, 8 t_opt) (``score.barn_metric``, lower clip 2);
+* report: the means over all runs of time (a timeout counts 100 s), metric, success, collision
+  and timeout, printed as ``report_test.py`` prints them, from the 4-decimal values it reads.
+
+A run is driven by the evaluation runner (``runner.run_path``) with the env's success radius at
+1 m and :class:`ProtocolClock` as its extra stop rule; the outcome is then read from the run's
+samples by the same clock (:func:`barn_outcome`), so stopping and scoring cannot disagree.
+
+Every finished run is appended to ``OUT/runs.jsonl`` (samples, return, last plan; JSON floats
+round-trip exactly), so ``--resume`` continues an interrupted sweep and rebuilds the same
+records. When every requested run is in, the standard result directory is written by
+``results.write_result_dir`` (BARN's columns through its ``extra``), then ``summary.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import math
+import os
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ros_jackal_ext.errors import ConfigError
+
+if TYPE_CHECKING:
+    from ros_jackal_ext.envs.backends import Transition
+    from ros_jackal_ext.evaluation.metrics import RunRecord
+    from ros_jackal_ext.evaluation.paths import TestPath
+
+__all__ = ["BARN_GOAL", "BARN_START", "BarnOutcome", "BarnSettings", "BarnWorld",
+           "ProtocolClock", "add_parser", "barn_outcome", "barn_summary", "grid_to_metres",
+           "load_barn_worlds", "optimal_length", "parse_ids", "reference_path", "run_barn",
+           "start_pose"]
+
+BARN_START = (-2.25, 3.0, 1.57)
+"""run.py's INIT_POSITION: x (m), y (m), yaw (rad)."""
+BARN_GOAL = (-2.25, 13.0)
+"""run.py's goal: (0, 10) relative to the start."""
+CLOCK_START_M = 0.1
+SUCCESS_RADIUS_M = 1.0
+TIME_LIMIT_S = 100.0
+OPTIMAL_SPEED = 2.0
+JITTER_M = 0.05
+JITTER_RAD = 0.05
+CELL_M = 0.15
+"""Grid cell: twice the cylinder radius (0.075 m)."""
+X_SHIFT = -0.075 - 4.5
+Y_SHIFT = 0.075 + 5.0
+JOURNAL = "runs.jsonl"
+_EPS = 1e-9
+
+_WORLD_RE = re.compile(r"world_(\d+)\.world")
+
+
+# -- geometry of the reference path --------------------------------------------------------------
+
+def grid_to_metres(cells: np.ndarray) -> np.ndarray:
+    """Reference-path cells [N, 2] (column 0 -> x, column 1 -> y) to metres, as run.py."""
+    c = np.asarray(cells, dtype=np.float64)
+    return np.column_stack([c[:, 0] * CELL_M + X_SHIFT, c[:, 1] * CELL_M + Y_SHIFT])
+
+
+def reference_path(cells: np.ndarray) -> np.ndarray:
+    """The path the optimal length is measured on: start, the cells in metres, goal."""
+    return np.vstack([BARN_START[:2], grid_to_metres(cells), BARN_GOAL])
+
+
+def optimal_length(cells: np.ndarray) -> float:
+    """Polyline length (m) of :func:`reference_path`."""
+    points = reference_path(cells)
+    return float(np.hypot(*np.diff(points, axis=0).T).sum())
+
+
+# -- the worlds -----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class BarnWorld:
+    """One checked world of a BARN folder: its files, reference path and optimal length."""
+
+    idx: int
+    world: Path
+    path_file: Path
+    reference: np.ndarray
+    """Start, reference path (m), goal: [N + 2, 2]."""
+    length: float
+    """Optimal path length (m)."""
+
+    @property
+    def name(self) -> str:
+        """The row and figure name, ``world_<i>``."""
+        return f"world_{self.idx}"
+
+
+def parse_ids(text: str) -> tuple[int, ...]:
+    """``--ids``: comma-separated inclusive ranges and single ids, e.g. ``0-49,60,70-79``.
+
+    Sorted, without repeats (an id listed twice would be run twice and weigh double).
+
+    Raises:
+        ConfigError: empty, non-numeric, negative or reversed parts (field ``--ids``).
+    """
+    ids: set[int] = set()
+    for part in text.split(","):
+        item = part.strip()
+        match = re.fullmatch(r"(\d+)(?:\s*-\s*(\d+))?", item)
+        if match is None:
+            msg = (f"expected comma-separated ids and inclusive ranges such as 0-49,60, "
+                   f"got {item!r} in {text!r}")
+            raise ConfigError(msg, where="barn", field="--ids")
+        low = int(match.group(1))
+        high = int(match.group(2)) if match.group(2) is not None else low
+        if high < low:
+            msg = f"expected a range low-high with low <= high, got {item!r}"
+            raise ConfigError(msg, where="barn", field="--ids")
+        ids.update(range(low, high + 1))
+    return tuple(sorted(ids))
+
+
+def load_barn_worlds(directory: Path, ids: Sequence[int] | None) -> list[BarnWorld]:
+    """Check and load ``world_<i>.world`` and ``path_files/path_<i>.npy`` of every id.
+
+    ``ids`` None: every ``world_<i>.world`` in ``directory``. Everything is checked before the
+    first run, so a sweep does not stop at world 73 for a file that was never there.
+
+    Raises:
+        ConfigError: no such folder, an id without its world or path file, an unreadable or
+            malformed path file (named).
+        WorldError: a world that does not load (raised by ``sim.sdf.load_world``, naming it).
+    """
+    from ros_jackal_ext.sim.sdf import load_world
+
+    folder = Path(directory)
+    if not folder.is_dir():
+        msg = "expected a folder holding world_<i>.world and path_files/path_<i>.npy"
+        raise ConfigError(msg, where=folder, field="--worlds")
+    present = sorted(int(m.group(1)) for f in folder.iterdir()
+                     if (m := _WORLD_RE.fullmatch(f.name)) is not None)
+    if ids is None:
+        if not present:
+            msg = "expected world_<i>.world files, got none"
+            raise ConfigError(msg, where=folder, field="--worlds")
+        ids = present
+    worlds = []
+    for idx in ids:
+        world = folder / f"world_{idx}.world"
+        if not world.is_file():
+            span = f"{present[0]}-{present[-1]} ({len(present)} worlds)" if present else "none"
+            msg = f"expected id {idx} in the folder (ids there: {span}), got no such file"
+            raise ConfigError(msg, where=world, field="--ids")
+        path_file = folder / "path_files" / f"path_{idx}.npy"
+        if not path_file.is_file():
+            msg = f"expected the reference path of world {idx}, got no such file"
+            raise ConfigError(msg, where=path_file, field="--worlds")
+        try:
+            cells = np.load(path_file, allow_pickle=False)
+        except (OSError, ValueError) as err:
+            msg = f"expected a .npy array of grid cells ({err})"
+            raise ConfigError(msg, where=path_file) from err
+        if cells.ndim != 2 or cells.shape[1] != 2 or len(cells) == 0 or not np.issubdtype(
+                cells.dtype, np.number):
+            msg = f"expected grid cells [N > 0, 2], got {cells.dtype} {cells.shape}"
+            raise ConfigError(msg, where=path_file, field="shape")
+        load_world(world)  # a world that fails to load fails here, named, before any run
+        worlds.append(BarnWorld(idx, world.resolve(), path_file.resolve(),
+                                reference_path(cells), optimal_length(cells)))
+    return worlds
+
+
+def start_pose(seed: int, idx: int, run: int, runs: int) -> tuple[float, float, float]:
+    """The start of run ``run`` of world ``idx``: BARN's, jittered only when ``runs`` > 1.
+
+    The jitter (uniform, +-0.05 m in x and y, +-0.05 rad) is drawn from (seed, world, run), so a
+    resumed sweep and any subset of ids give every run the start it had in the full sweep.
+    """
+    x, y, yaw = BARN_START
+    if runs <= 1:
+        return x, y, yaw
+    rng = np.random.default_rng([seed, idx, run])
+    dx, dy = rng.uniform(-JITTER_M, JITTER_M, 2)
+    dyaw = rng.uniform(-JITTER_RAD, JITTER_RAD)
+    return x + float(dx), y + float(dy), yaw + float(dyaw)
+
+
+# -- the protocol's clock and outcome -------------------------------------------------------------
+
+@dataclass(frozen=True)
+class BarnOutcome:
+    """One run under the protocol."""
+
+    status: str
+    """``succeeded``, ``collided`` or ``timeout``."""
+    time: float
+    """s from the clock's start to the end (a timeout: 100)."""
+    metric: float
+    optimal_time: float
+    clock_start: float | None
+    """Sim time (s) at which the robot was 0.1 m from its start; None if it never was."""
+
+    @property
+    def success(self) -> bool:
+        """Reached the goal before any collision and inside the time limit."""
+        return self.status == "succeeded"
+
+
+class ProtocolClock:
+    """run.py's loop over a run's samples: starts the clock, says when and how the run ended.
+
+    Fed every sample in order (:meth:`add`); as the runner's ``until`` stop rule it is called
+    with each transition, and :func:`barn_outcome` feeds it a finished run's samples.
+    """
+
+    def __init__(self, goal: tuple[float, float] = BARN_GOAL) -> None:
+        self.goal = goal
+        self.start: tuple[float, float] | None = None
+        self.t_reset = 0.0
+        self.clock_start: float | None = None
+        self.status: str | None = None
+        self._last: tuple[float, float] = (0.0, 0.0)  # (time, moved) of the previous sample
+        self.end_time = 0.0
+
+    def add(self, t: float, x: float, y: float, collided: bool) -> str | None:
+        """Take one sample; the run's status once it has ended, else None."""
+        if self.status is not None:
+            return self.status
+        if self.start is None:  # the reset's sample: where the clock's 0.1 m is measured from
+            self.start, self.t_reset, self._last = (x, y), t, (t, 0.0)
+            return None
+        moved = math.hypot(x - self.start[0], y - self.start[1])
+        if self.clock_start is None and moved >= CLOCK_START_M:
+            t0, m0 = self._last
+            self.clock_start = t0 + (CLOCK_START_M - m0) / (moved - m0) * (t - t0)
+        self._last = (t, moved)
+        since = None if self.clock_start is None else t - self.clock_start
+        if collided:
+            self.status = "collided"
+        elif since is not None and since >= TIME_LIMIT_S - _EPS:
+            self.status = "timeout"
+        elif since is not None and math.hypot(x - self.goal[0],
+                                              y - self.goal[1]) <= SUCCESS_RADIUS_M:
+            self.status = "succeeded"
+        elif since is None and t - self.t_reset >= TIME_LIMIT_S - _EPS:
+            self.status = "timeout"  # never started moving
+        if self.status is not None:
+            self.end_time = t
+        return self.status
+
+    def __call__(self, transition: Transition) -> bool:
+        """The runner's stop rule: True once the protocol has ended the run."""
+        pose = transition.pose
+        return self.add(transition.time, pose.x, pose.y, bool(transition.collided)) is not None
+
+
+def barn_outcome(times: np.ndarray, poses: np.ndarray, collided: np.ndarray,
+                 length: float, goal: tuple[float, float] = BARN_GOAL) -> BarnOutcome:
+    """The protocol's verdict on one run's samples (a run cut short without one: timeout).
+
+    ``length`` is the world's optimal length (m).
+    """
+    from ros_jackal_ext.evaluation.score import BARN_CLIP_LATER, barn_metric
+
+    clock = ProtocolClock(goal)
+    status = None
+    for t, (x, y, _), hit in zip(times, poses, collided, strict=True):
+        status = clock.add(float(t), float(x), float(y), bool(hit))
+        if status is not None:
+            break
+    if status is None:  # the backend ended the run first: nothing reached in time
+        status = "timeout"
+    if status == "timeout":
+        time = TIME_LIMIT_S
+    elif clock.clock_start is None:
+        time = 0.0
+    else:
+        time = round(clock.end_time - clock.clock_start, 9)
+    metric = barn_metric(success=status == "succeeded", time_s=time, optimal_distance=length,
+                         lower_clip=BARN_CLIP_LATER, optimal_speed=OPTIMAL_SPEED)
+    return BarnOutcome(status, time, metric, length / OPTIMAL_SPEED, clock.clock_start)
+
+
+def barn_columns(idx: int, outcome: BarnOutcome) -> dict[str, str]:
+    """The run's BARN columns of results.csv (``success`` replaces the thesis score's)."""
+    flag = {True: "yes", False: "no"}
+    return {"success": flag[outcome.success], "world_idx": str(idx), "status": outcome.status,
+            "collided": flag[outcome.status == "collided"],
+            "timeout": flag[outcome.status == "timeout"], "time": f"{outcome.time:.4f}",
+            "metric": f"{outcome.metric:.4f}", "optimal_time": f"{outcome.optimal_time:.4f}"}
+
+
+BARN_COLUMNS = ("world_idx", "status", "collided", "timeout", "time", "metric", "optimal_time")
+"""Columns after results.COLUMNS in a BARN results.csv."""
+SUMMARY_KEYS = ("avg_time", "avg_metric", "avg_success", "avg_collision", "avg_timeout",
+                "success_ci95", "runs")
+
+
+def barn_summary(rows: Sequence[dict[str, str]]) -> dict[str, Any]:
+    """summary.json: report_test.py's five averages over all runs, the Wilson 95 % CI, runs.
+
+    Averaged from the 4-decimal columns, as report_test.py reads run.py's file.
+    """
+    from ros_jackal_ext.evaluation.statistics import wilson_interval
+
+    n = len(rows)
+    wins = sum(r["success"] == "yes" for r in rows)
+    low, high = wilson_interval(wins, n)
+    return {"avg_time": float(np.mean([float(r["time"]) for r in rows])),
+            "avg_metric": float(np.mean([float(r["metric"]) for r in rows])),
+            "avg_success": wins / n,
+            "avg_collision": float(np.mean([r["collided"] == "yes" for r in rows])),
+            "avg_timeout": float(np.mean([r["timeout"] == "yes" for r in rows])),
+            "success_ci95": [low, high], "runs": n}
+
+
+def report_line(summary: dict[str, Any]) -> str:
+    """The summary as report_test.py prints it."""
+    return (f"Avg Time: {summary['avg_time']:.4f}, Avg Metric: {summary['avg_metric']:.4f}, "
+            f"Avg Success: {summary['avg_success']:.4f}, "
+            f"Avg Collision: {summary['avg_collision']:.4f}, "
+            f"Avg Timeout: {summary['avg_timeout']:.4f}")
+
+
+def barn_markdown(rows: Sequence[dict[str, str]], summary: dict[str, Any]) -> str:
+    """results.md's BARN part: the five averages with the CI, and one line per world."""
+    low, high = summary["success_ci95"]
+    lines = ["## BARN Challenge protocol (run.py / report_test.py)", "",
+             "| Avg Time (s) | Avg Metric | Avg Success (95 % CI) | Avg Collision | Avg Timeout "
+             "| Runs |", "|---:|---:|---:|---:|---:|---:|",
+             f"| {summary['avg_time']:.4f} | {summary['avg_metric']:.4f} | "
+             f"{summary['avg_success']:.4f} ({low:.2f}-{high:.2f}) | "
+             f"{summary['avg_collision']:.4f} | {summary['avg_timeout']:.4f} | "
+             f"{summary['runs']} |", "",
+             "### Per world", "",
+             "| World | Runs | Success | Collided | Timeout | Time (s) | Metric | t_opt (s) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for idx in dict.fromkeys(r["world_idx"] for r in rows):
+        own = [r for r in rows if r["world_idx"] == idx]
+        lines.append(
+            f"| world_{idx} | {len(own)} | {np.mean([r['success'] == 'yes' for r in own]):.2f} "
+            f"| {np.mean([r['collided'] == 'yes' for r in own]):.2f} "
+            f"| {np.mean([r['timeout'] == 'yes' for r in own]):.2f} "
+            f"| {np.mean([float(r['time']) for r in own]):.2f} "
+            f"| {np.mean([float(r['metric']) for r in own]):.4f} | {own[0]['optimal_time']} |")
+    return "\n".join(lines) + "\n"
+
+
+# -- the sweep ------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class BarnSettings:
+    """What ``ros_jackal_ext barn`` was asked for."""
+
+    model: str
+    worlds: Path
+    out: Path
+    ids: str | None = None
+    """``--ids`` as given; None: every world in the folder."""
+    runs: int = 1
+    seed: int = 0
+    planner: str = "none"
+    record_bags: Path | None = None
+    resume: bool = False
+    backend: str = "sim"
+    label: str = ""
+
+
+def _journal_header(settings: BarnSettings, worlds: Sequence[BarnWorld]) -> dict[str, Any]:
+    """What a resumed sweep must match: everything that changes a run's result."""
+    return {"barn": 1, "model": str(settings.model), "worlds": str(settings.worlds.resolve()),
+            "ids": [w.idx for w in worlds], "runs": settings.runs, "seed": settings.seed,
+            "planner": settings.planner, "backend": settings.backend}
+
+
+def _read_journal(file: Path) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """Header and run entries; a torn last line (an interrupted append) is dropped."""
+    lines = file.read_text(encoding="utf-8").split("\n")
+    complete, torn = lines[:-1], lines[-1]  # a complete file ends with "\n"
+    entries = []
+    for k, line in enumerate(complete):
+        try:
+            entries.append(json.loads(line))
+        except json.JSONDecodeError as err:
+            msg = f"expected one JSON object per line, got a bad line {k + 1} ({err})"
+            raise ConfigError(msg, where=file) from err
+    if torn.strip():
+        with contextlib.suppress(json.JSONDecodeError):  # complete but unterminated: keep it
+            entries.append(json.loads(torn))
+    if not entries or entries[0].get("barn") != 1:
+        msg = "expected a BARN sweep journal (header line first), got none"
+        raise ConfigError(msg, where=file)
+    return entries[0], entries[1:]
+
+
+def _write_lines(file: Path, entries: Sequence[dict[str, Any]]) -> None:
+    from ros_jackal_ext.atomic import atomic_write_text
+
+    atomic_write_text(file, "".join(json.dumps(e) + "\n" for e in entries))
+
+
+def _append(file: Path, entry: dict[str, Any]) -> None:
+    """Append one run, flushed and fsynced: what --resume trusts after a crash."""
+    with file.open("a", encoding="utf-8") as handle:
+        handle.write(json.dumps(entry) + "\n")
+        handle.flush()
+        os.fsync(handle.fileno())
+
+
+def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld]
+                  ) -> tuple[Path, dict[tuple[int, int], dict[str, Any]]]:
+    """Start or continue OUT/runs.jsonl; returns it and the runs already in it.
+
+    Raises:
+        ConfigError: OUT holds a sweep but no --resume, or --resume with other settings.
+    """
+    out = Path(settings.out)
+    file = out / JOURNAL
+    header = _journal_header(settings, worlds)
+    if file.exists():
+        if not settings.resume:
+            msg = (f"expected a new result directory or --resume, got one holding a BARN "
+                   f"sweep ({file})")
+            raise ConfigError(msg, where=out, field="--out")
+        old, entries = _read_journal(file)
+        if old != header:
+            diff = {k: old.get(k) for k in header if old.get(k) != header[k]}
+            msg = (f"expected the interrupted sweep's settings, got other ones: it had "
+                   f"{json.dumps(diff)}")
+            raise ConfigError(msg, where=file, field="--resume")
+        wanted = {(w.idx, run) for w in worlds for run in range(settings.runs)}
+        done: dict[tuple[int, int], dict[str, Any]] = {}
+        for entry in entries:
+            key = (int(entry["world_idx"]), int(entry["run"]))
+            if key in wanted:
+                done.setdefault(key, entry)
+        _write_lines(file, [old, *done.values()])  # drops a torn line before appending
+        return file, done
+    out.mkdir(parents=True, exist_ok=True)
+    _write_lines(file, [header])
+    (out / "summary.json").unlink(missing_ok=True)  # a new sweep has no summary until done
+    return file, {}
+
+
+def _test_path(world: BarnWorld, start: tuple[float, float, float] = BARN_START,
+               description: str = "") -> TestPath:
+    from ros_jackal_ext.evaluation.paths import TestPath
+
+    return TestPath(world.name, start, BARN_GOAL, world.length, str(world.world), description)
+
+
+def _entry(idx: int, run: int, start: tuple[float, float, float], record: RunRecord
+           ) -> dict[str, Any]:
+    s = record.samples
+    return {"world_idx": idx, "run": run, "start": list(start), "times": s.times.tolist(),
+            "poses": s.poses.tolist(), "collided": [bool(c) for c in s.collided],
+            "return": record.episode_return, "plan": np.asarray(record.plan).tolist()}
+
+
+def _record(world: BarnWorld, entry: dict[str, Any]) -> tuple[RunRecord, BarnOutcome]:
+    """A journal entry back to the runner's record (measured again) and its outcome."""
+    from ros_jackal_ext.evaluation.metrics import RunRecord, RunSamples, measure
+
+    samples = RunSamples(np.asarray(entry["times"], dtype=np.float64),
+                         np.asarray(entry["poses"], dtype=np.float64).reshape(-1, 3),
+                         np.asarray(entry["collided"], dtype=bool), BARN_GOAL)
+    plan = np.asarray(entry["plan"], dtype=np.float64).reshape(-1, 2)
+    record = RunRecord(_test_path(world), int(entry["run"]), samples,
+                       measure(samples, SUCCESS_RADIUS_M), entry["return"], plan)
+    return record, barn_outcome(samples.times, samples.poses, samples.collided, world.length)
+
+
+def barn_score() -> Any:
+    """The preset of the usual columns: movebase (100 s, as BARN), any contact ends the run."""
+    from ros_jackal_ext.config import from_dict
+    from ros_jackal_ext.evaluation.score import ScoreConfig, preset
+
+    fields = asdict(preset("movebase"))
+    # the runner's own limits must never end a run before the protocol: a collision ends it
+    # (max_collisions 0), the step cap lies past 100 s + a slow start, distance is unbounded
+    fields["max_time_s"] = 2 * TIME_LIMIT_S + 1.0
+    fields["max_collisions"] = 0
+    fields["max_distance"] = 1e9
+    return from_dict(ScoreConfig, fields, where="barn")
+
+
+def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict[str, Any]:
+    """Run the sweep (resuming if asked) and write OUT; returns summary.json's content.
+
+    Raises:
+        ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
+    """
+    from ros_jackal_ext.envs.backends import make_backend
+    from ros_jackal_ext.evaluation.planner import PlannerConfig
+    from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path
+    from ros_jackal_ext.rl_algos.serialize import load_policy
+
+    if settings.runs < 1:
+        msg = f"expected an integer >= 1, got {settings.runs}"
+        raise ConfigError(msg, where="barn", field="--runs")
+    if settings.planner not in ("none", "global"):
+        msg = f"expected 'none' or 'global', got {settings.planner!r}"
+        raise ConfigError(msg, where="barn", field="--planner")
+    ids = parse_ids(settings.ids) if settings.ids is not None else None
+    worlds = load_barn_worlds(settings.worlds, ids)
+    policy = load_policy(settings.model)  # a bad model fails before OUT is touched
+    journal, done = _open_journal(settings, worlds)
+    todo = [(w, run) for w in worlds for run in range(settings.runs) if (w.idx, run) not in done]
+    if settings.record_bags is not None:  # fail before driving, not after the first worlds
+        for w, run in todo:
+            bag = bag_name(settings.record_bags, _test_path(w), run)
+            for file in (bag, bag.with_name(bag.name + ".active")):
+                if file.exists() and settings.resume:
+                    file.unlink()  # the interrupted run's own bag: it is recorded again
+                elif file.exists():
+                    msg = "refusing to overwrite an existing bag; choose another directory"
+                    raise ConfigError(msg, where=file, field="--record-bags")
+    if done:
+        log(f"resuming: {len(done)} runs in {journal}, {len(todo)} to go")
+    if todo:
+        backend = make_backend(settings.backend)
+        planner = PlannerConfig() if settings.planner == "global" else None
+        score = barn_score()
+        env, tap = make_eval_env(backend, score, planner, policy.sizes.stack_frame,
+                                 success_radius=SUCCESS_RADIUS_M)
+        try:
+            for w, run in todo:
+                start = start_pose(settings.seed, w.idx, run, settings.runs)
+                recorder = None
+                if settings.record_bags is not None:
+                    from ros_jackal_ext.bags.recorder import BagRecorder
+
+                    recorder = BagRecorder(bag_name(settings.record_bags, _test_path(w), run))
+                    recorder.open()
+                try:
+                    record = run_path(env, tap, policy, _test_path(w, start), run, score,
+                                      seed=settings.seed + run, success_radius=SUCCESS_RADIUS_M,
+                                      recorder=recorder, clock_s=CLOCK_START_S,
+                                      until=ProtocolClock())
+                finally:
+                    if recorder is not None:
+                        recorder.close()
+                entry = _entry(w.idx, run, start, record)
+                _append(journal, entry)
+                done[(w.idx, run)] = entry
+                outcome = _record(w, entry)[1]
+                log(f"{w.name} run {run}: {outcome.status}, time {outcome.time:.2f} s, "
+                    f"metric {outcome.metric:.4f}")
+        finally:
+            env.close()
+            backend.close()
+    return _write(settings, worlds, done)
+
+
+def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
+           done: dict[tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
+    """Every run is in: the standard result directory, then summary.json (last, atomically)."""
+    from ros_jackal_ext.atomic import atomic_write_text
+    from ros_jackal_ext.evaluation.paths import PathSet, format_paths
+    from ros_jackal_ext.evaluation.results import FIGURE_RUNS, write_result_dir
+
+    records, extra, described = [], [], []
+    for w in worlds:
+        outcomes = []
+        for run in range(settings.runs):
+            record, outcome = _record(w, done[(w.idx, run)])
+            records.append(record)
+            extra.append(barn_columns(w.idx, outcome))
+            outcomes.append(outcome)
+        wins = sum(o.success for o in outcomes)
+        verdict = (f"{outcomes[0].status}, {outcomes[0].time:.1f} s, metric "
+                   f"{outcomes[0].metric:.3f}" if len(outcomes) == 1 else
+                   f"{wins}/{len(outcomes)} succeeded, mean metric "
+                   f"{np.mean([o.metric for o in outcomes]):.3f}"
+                   + (f"; the {FIGURE_RUNS} worst runs shown" if len(outcomes) > FIGURE_RUNS
+                      else ""))
+        described.append(_test_path(w, description=(
+            f"BARN t_opt {w.length / OPTIMAL_SPEED:.2f} s; {verdict}")))
+    out = Path(settings.out)
+    listing = out / "paths.yaml"  # compare redraws the worlds from it
+    path_set = PathSet(tuple(_test_path(w) for w in worlds), "")
+    atomic_write_text(listing, format_paths(path_set, "BARN worlds of this sweep (barn)."))
+    label = settings.label or ("BARN + planner" if settings.planner == "global" else "BARN")
+    meta = {"paths": str(listing.resolve()), "model": str(settings.model),
+            "worlds": str(settings.worlds.resolve()), "ids": settings.ids or "all",
+            "runs": settings.runs, "seed": settings.seed, "planner": settings.planner,
+            "backend": settings.backend, "protocol": "barn", "label": label, "source": "live"}
+    rows = [dict(r) for r in write_result_dir(
+        records, out, paths=PathSet(tuple(described), ""), score=barn_score(), meta=meta,
+        title=f"BARN Challenge protocol: {Path(settings.model).name} on {len(worlds)} worlds",
+        extra=extra, figure_order="metric", optimal={w.name: w.reference for w in worlds},
+        notes=barn_markdown(extra, barn_summary(extra)))]
+    summary = barn_summary(rows)
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    return summary
+
+
+# -- the command ----------------------------------------------------------------------------------
+
+def add_parser(subparsers: Any) -> None:
+    """Register ``barn``."""
+    p = subparsers.add_parser(
+        "barn", help="the BARN Challenge protocol on its worlds (run.py / report_test.py)")
+    p.add_argument("--model", required=True, help="policy file or shipped model name")
+    p.add_argument("--worlds", type=Path, required=True,
+                   help="folder with world_<i>.world and path_files/path_<i>.npy")
+    p.add_argument("--ids", default=None,
+                   help="e.g. 0-49,60,70-79 (inclusive ranges; default: every world there)")
+    p.add_argument("--runs", type=int, default=1,
+                   help="runs per world (default 1; > 1 jitters the start by 0.05 m/rad)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the jitter and the env")
+    p.add_argument("--planner", default="none", choices=("none", "global"),
+                   help="global: the mapless planner feeds a local goal (as evaluate)")
+    p.add_argument("--record-bags", type=Path, default=None, help="write one ROS 1 bag per run")
+    p.add_argument("--resume", action="store_true",
+                   help="continue an interrupted sweep in --out (same settings)")
+    p.add_argument("--backend", default="sim", choices=("sim", "ros"),
+                   help="sim: in-process (default); ros: through the sim node")
+    p.add_argument("--label", default="", help="name of this result set in compare")
+    p.add_argument("--out", type=Path, required=True, help="result directory")
+    p.set_defaults(func=_barn)
+
+
+def _barn(args: argparse.Namespace) -> int:
+    summary = run_barn(BarnSettings(args.model, args.worlds, args.out, args.ids, args.runs,
+                                    args.seed, args.planner, args.record_bags, args.resume,
+                                    args.backend, args.label))
+    print(report_line(summary))
+    low, high = summary["success_ci95"]
+    print(f"success 95 % CI {low:.3f}-{high:.3f} over {summary['runs']} runs -> {args.out}/"
+          "summary.json, results.csv, results.md, world_<i>.png")
+    return 0
+

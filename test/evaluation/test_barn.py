@@ -1,0 +1,334 @@
+"""``ros_jackal_ext barn``: the BARN Challenge protocol (run.py / report_test.py) on BARN folders.
+
+Small BARN-layout folders (``world_<i>.world`` + ``path_files/path_<i>.npy``) are written here;
+one ``shared`` test runs two of the challenge's own worlds.
+"""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ros_jackal_ext.cli import main
+from ros_jackal_ext.envs.backends import SimBackend
+from ros_jackal_ext.errors import ConfigError, RosJackalExtError
+from ros_jackal_ext.evaluation.barn import (
+    BARN_COLUMNS,
+    BARN_GOAL,
+    BARN_START,
+    JOURNAL,
+    SUMMARY_KEYS,
+    BarnSettings,
+    ProtocolClock,
+    barn_outcome,
+    barn_score,
+    grid_to_metres,
+    load_barn_worlds,
+    optimal_length,
+    parse_ids,
+    reference_path,
+    run_barn,
+)
+from ros_jackal_ext.evaluation.compare import compare
+from ros_jackal_ext.evaluation.paths import TestPath
+from ros_jackal_ext.evaluation.results import COLUMNS, read_result_dir
+from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
+from ros_jackal_ext.sim.geometry import Bounds, Box, Cylinder, World
+from ros_jackal_ext.sim.sdf import load_world, save_world
+
+BARN_CHALLENGE = Path(__file__).resolve().parents[3] / "shared/reference_worlds/barn_challenge"
+"""The challenge's worlds 0-99 in ../shared (validation inputs, never copied here)."""
+CELLS = np.array([[15, 0], [15, 30]])
+"""A straight reference path up x = -2.325 m through the field (y 5.075 -> 9.575 m)."""
+
+
+def barn_folder(root, ids=(0, 1), cylinders_at=((-1.0, 7.0), (-3.5, 6.0))):
+    """A BARN-layout folder: side walls like BARN's (x = -4.5 and 0), a few cylinders."""
+    root.mkdir(parents=True, exist_ok=True)
+    (root / "path_files").mkdir(exist_ok=True)
+    for i in ids:
+        walls = (Box("wall_l", -4.6, 5.0, 0.0, 0.2, 10.0), Box("wall_r", 0.1, 5.0, 0.0, 0.2, 10.0),
+                 Box("wall_b", -2.25, -0.1, 0.0, 4.9, 0.2))
+        cyl = tuple(Cylinder(f"c{k}", x + 0.1 * i, y, 0.075)
+                    for k, (x, y) in enumerate(cylinders_at))
+        save_world(World(f"world_{i}", walls, cyl, Bounds(-4.5, 0.0, 0.0, 9.6)),
+                   root / f"world_{i}.world")
+        np.save(root / "path_files" / f"path_{i}.npy", CELLS + np.array([i, 0]))
+    return root
+
+
+# -- the reference path --------------------------------------------------------------------------
+
+def test_grid_cells_convert_to_metres_as_run_py():
+    xy = grid_to_metres(np.array([[0, 0], [30, 29], [15, 10]]))
+    assert xy == pytest.approx(np.array([[-4.575, 5.075], [-0.075, 9.425], [-2.325, 6.575]]))
+
+
+def test_optimal_length_prepends_the_start_and_appends_the_goal():
+    points = reference_path(CELLS)
+    assert points[0] == pytest.approx(BARN_START[:2])
+    assert points[-1] == pytest.approx(BARN_GOAL)
+    by_hand = math.hypot(0.075, 2.075) + 4.5 + math.hypot(0.075, 3.425)
+    assert optimal_length(CELLS) == pytest.approx(by_hand, abs=1e-12)
+
+
+def test_a_folder_gives_each_world_its_own_reference_length(tmp_path):
+    worlds = load_barn_worlds(barn_folder(tmp_path / "b", ids=(0, 3)), None)
+    assert [w.idx for w in worlds] == [0, 3]
+    shifted = math.hypot(0.075 - 0.45, 2.075) + 4.5 + math.hypot(0.075 - 0.45, 3.425)
+    assert worlds[1].length == pytest.approx(shifted)
+
+
+# -- the protocol: clock, termination, metric ------------------------------------------------------
+
+def outcome(times, ys, collided=None, length=10.0, x=-2.25):
+    """A run straight up x = -2.25 (samples at the given times and y)."""
+    poses = np.array([[x, y, 1.57] for y in ys])
+    hits = np.zeros(len(times), bool) if collided is None else np.array(collided)
+    return barn_outcome(np.array(times, float), poses, hits, length)
+
+
+@pytest.mark.parametrize(("t", "metric"), [
+    (7.0, 5.0 / 10.0),   # faster than 2 t_opt: clipped to 2 t_opt, the 0.5 ceiling
+    (10.0, 0.5), (20.0, 0.25),
+    (50.0, 5.0 / 40.0),  # slower than 8 t_opt: clipped to 8 t_opt
+])
+def test_metric_clips_the_time_at_2_and_8_optimal_times(t, metric):
+    # t_opt = 10 m / 2 m/s = 5 s; the clock starts at 1 s (0.1 m moved), the goal reached at 1 + t
+    out = outcome([0.0, 1.0, 1.0 + t], [3.0, 3.1, 12.5])
+    assert out.status == "succeeded"
+    assert out.time == pytest.approx(t)
+    assert out.metric == pytest.approx(metric)
+    assert out.optimal_time == 5.0
+
+
+def test_clock_start_is_interpolated_between_samples():
+    out = outcome([0.0, 1.0, 2.0, 30.0], [3.0, 3.05, 3.15, 12.1])
+    assert out.clock_start == pytest.approx(1.5)
+    assert out.time == pytest.approx(28.5)
+
+
+def test_success_needs_1_m_of_the_goal():
+    assert outcome([0.0, 1.0, 20.0], [3.0, 3.1, 11.95]).status == "timeout"  # 1.05 m: not yet
+    assert outcome([0.0, 1.0, 20.0], [3.0, 3.1, 12.0]).status == "succeeded"  # 1.0 m
+
+
+def test_collision_ends_the_run_and_wins_over_the_goal():
+    out = outcome([0.0, 1.0, 5.0, 9.0], [3.0, 3.1, 6.0, 12.5], [False, False, True, False])
+    assert (out.status, out.time, out.metric) == ("collided", pytest.approx(4.0), 0.0)
+    assert outcome([0.0, 1.0, 9.0], [3.0, 3.1, 12.5], [False, False, True]).status == "collided"
+
+
+def test_timeout_100_s_after_the_clock_start_counts_100_s():
+    out = outcome([0.0, 2.0, 101.0, 102.1], [3.0, 3.1, 8.0, 12.5])
+    assert (out.status, out.time, out.metric) == ("timeout", 100.0, 0.0)
+    # the goal at 99.9 s is still a success
+    assert outcome([0.0, 2.0, 101.9], [3.0, 3.1, 12.5]).status == "succeeded"
+
+
+def test_a_robot_that_never_moves_times_out_100_s_after_the_reset():
+    out = outcome([0.0, 50.0, 100.0], [3.0, 3.05, 3.05])
+    assert (out.status, out.time, out.clock_start) == ("timeout", 100.0, None)
+
+
+def test_live_runs_stop_where_the_protocol_ends_them(tmp_path):
+    """Through the real runner: a standing robot at 100 s, a slow straight drive at 1 m."""
+    (world,) = load_barn_worlds(barn_folder(tmp_path / "b", ids=(0,), cylinders_at=()), None)
+    env, tap = make_eval_env(SimBackend(), barn_score(), None, 1, success_radius=1.0)
+    path = TestPath(world.name, BARN_START, BARN_GOAL, world.length, str(world.world))
+    ends = {}
+    for name, v in (("stand", 0.0), ("drive", 0.5)):
+        record = run_path(env, tap, lambda obs, v=v: np.array([v, 0.0], np.float32), path, 0,
+                          barn_score(), seed=0, success_radius=1.0, until=ProtocolClock())
+        s = record.samples
+        ends[name] = (barn_outcome(s.times, s.poses, s.collided, world.length), s)
+    env.close()
+    stand, s = ends["stand"]
+    assert stand.status == "timeout"
+    assert s.times[-1] == pytest.approx(100.0)  # not the step cap (201 s)
+    drive, s = ends["drive"]
+    assert drive.status == "succeeded"
+    assert math.dist(s.poses[-1, :2], BARN_GOAL) <= 1.0 < math.dist(s.poses[-2, :2], BARN_GOAL)
+    assert drive.time == pytest.approx(s.times[-1] - drive.clock_start)
+    assert 17.5 < drive.time < 18.5  # 9 m at 0.5 m/s after a 0.1 m start
+    assert drive.metric == pytest.approx(drive.optimal_time / drive.time)  # inside the clips
+
+
+# -- --ids and input checks ------------------------------------------------------------------------
+
+def test_ids_take_ranges_and_singles():
+    assert parse_ids("0-2,5, 7-8") == (0, 1, 2, 5, 7, 8)
+    assert parse_ids("3,1-3") == (1, 2, 3)  # sorted, once each
+
+
+@pytest.mark.parametrize("text", ["", "a", "5-3", "1,,2", "-1", "2-", "1.5"])
+def test_bad_ids_are_errors_naming_the_option(text):
+    with pytest.raises(ConfigError, match="--ids"):
+        parse_ids(text)
+
+
+def test_bad_ids_on_the_command_line_are_one_line(tmp_path, tiny_policy, capsys):
+    folder = barn_folder(tmp_path / "b")
+    code = main(["barn", "--model", str(tiny_policy), "--worlds", str(folder), "--ids", "4-2",
+                 "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.count("\n") == 1
+    assert "--ids" in err
+    assert "Traceback" not in err
+
+
+def test_missing_path_file_is_named_before_any_run(tmp_path, tiny_policy):
+    folder = barn_folder(tmp_path / "b")
+    (folder / "path_files" / "path_1.npy").unlink()
+    with pytest.raises(ConfigError, match=r"path_1\.npy"):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out"))
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_id_outside_the_folder_is_named(tmp_path, tiny_policy):
+    folder = barn_folder(tmp_path / "b")
+    with pytest.raises(ConfigError, match=r"world_7\.world.*--ids.*0-1"):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out", ids="0,7"))
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_world_that_fails_to_load_is_named(tmp_path, tiny_policy):
+    folder = barn_folder(tmp_path / "b")
+    (folder / "world_1.world").write_text("<sdf><world>")
+    with pytest.raises(RosJackalExtError, match=r"world_1\.world"):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out"))
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_malformed_path_file_is_named(tmp_path, tiny_policy):
+    folder = barn_folder(tmp_path / "b")
+    np.save(folder / "path_files" / "path_0.npy", np.zeros(3))
+    with pytest.raises(ConfigError, match=r"path_0\.npy.*\[N > 0, 2\]"):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out"))
+
+
+# -- the sweep -----------------------------------------------------------------------------------
+
+def journal_runs(out):
+    return [json.loads(line) for line in (out / JOURNAL).read_text().splitlines()[1:]]
+
+
+def test_one_run_sweep_is_deterministic_and_unjittered(tmp_path, tiny_policy):
+    folder = barn_folder(tmp_path / "b")
+    for k in range(2):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / f"out{k}"), log=lambda _: None)
+    a, b = ((tmp_path / f"out{k}" / "results.csv").read_bytes() for k in range(2))
+    assert a == b
+    for entry in journal_runs(tmp_path / "out0"):
+        assert entry["start"] == list(BARN_START)
+        assert entry["poses"][0] == pytest.approx(list(BARN_START))
+
+
+def test_three_runs_jitter_the_start_within_bounds(tmp_path, tiny_policy):
+    folder = barn_folder(tmp_path / "b", ids=(0,))
+    run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out", runs=3, seed=4),
+             log=lambda _: None)
+    starts = np.array([e["start"] for e in journal_runs(tmp_path / "out")])
+    delta = starts - np.array(BARN_START)
+    assert np.all(np.abs(delta) <= 0.05)
+    assert np.all(delta != 0.0)
+    assert len({tuple(s) for s in starts}) == 3
+    firsts = np.array([e["poses"][0] for e in journal_runs(tmp_path / "out")])
+    assert firsts == pytest.approx(starts)  # each run really started there
+    rows = read_result_dir(tmp_path / "out").rows
+    assert [r["run"] for r in rows] == ["0", "1", "2"]
+    again = tmp_path / "again"  # the same seed draws the same starts
+    run_barn(BarnSettings(str(tiny_policy), folder, again, runs=3, seed=4), log=lambda _: None)
+    assert np.array([e["start"] for e in journal_runs(again)]) == pytest.approx(starts)
+
+
+class SweepKilledError(Exception):
+    """Stands for a kill between two runs."""
+
+
+def test_resume_continues_without_duplicates_and_summary_only_when_complete(tmp_path,
+                                                                            tiny_policy):
+    folder = barn_folder(tmp_path / "b", ids=(0, 1, 2))
+    out = tmp_path / "out"
+
+    def stop_after_first(line):
+        raise SweepKilledError(line)
+
+    with pytest.raises(SweepKilledError):
+        run_barn(BarnSettings(str(tiny_policy), folder, out), log=stop_after_first)
+    assert [e["world_idx"] for e in journal_runs(out)] == [0]
+    assert not (out / "summary.json").exists()
+    assert not (out / "results.csv").exists()
+    with (out / JOURNAL).open("a") as handle:  # a torn append, as a kill mid-write leaves
+        handle.write('{"world_idx": 1, "run": 0, "tim')
+    with pytest.raises(ConfigError, match="--resume"):  # settings must match
+        run_barn(BarnSettings(str(tiny_policy), folder, out, seed=1, resume=True))
+    with pytest.raises(ConfigError, match="--out"):  # no silent restart over a sweep
+        run_barn(BarnSettings(str(tiny_policy), folder, out))
+    lines = []
+    summary = run_barn(BarnSettings(str(tiny_policy), folder, out, resume=True), log=lines.append)
+    assert lines[0].startswith("resuming: 1 runs")
+    assert len(lines) == 3  # worlds 1 and 2 only
+    assert [(e["world_idx"], e["run"]) for e in journal_runs(out)] == [(0, 0), (1, 0), (2, 0)]
+    assert json.loads((out / "summary.json").read_text()) == summary
+    assert summary["runs"] == 3
+    fresh = tmp_path / "fresh"
+    run_barn(BarnSettings(str(tiny_policy), folder, fresh), log=lambda _: None)
+    assert (out / "results.csv").read_bytes() == (fresh / "results.csv").read_bytes()
+
+
+def test_result_directory_columns_summary_and_compare(tmp_path, tiny_policy, capsys):
+    folder = barn_folder(tmp_path / "b")
+    out = tmp_path / "out"
+    code = main(["barn", "--model", str(tiny_policy), "--worlds", str(folder), "--out", str(out)])
+    printed = capsys.readouterr().out
+    assert code == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert tuple(summary) == SUMMARY_KEYS
+    header = (out / "results.csv").read_text().splitlines()[0].split(",")
+    assert header == [*COLUMNS, *BARN_COLUMNS]
+    rows = read_result_dir(out).rows  # the standard reader takes it
+    assert [r["world_idx"] for r in rows] == ["0", "1"]
+    n = len(rows)
+    assert summary["runs"] == n
+    assert summary["avg_time"] == pytest.approx(np.mean([float(r["time"]) for r in rows]))
+    assert summary["avg_metric"] == pytest.approx(np.mean([float(r["metric"]) for r in rows]))
+    for key, col in (("avg_success", "success"), ("avg_collision", "collided"),
+                     ("avg_timeout", "timeout")):
+        assert summary[key] == pytest.approx(np.mean([r[col] == "yes" for r in rows]))
+    assert sum(r[c] == "yes" for r in rows for c in ("success", "collided", "timeout")) == n
+    low, high = summary["success_ci95"]
+    assert 0.0 <= low <= summary["avg_success"] <= high <= 1.0
+    assert (f"Avg Time: {summary['avg_time']:.4f}, Avg Metric: {summary['avg_metric']:.4f}, "
+            f"Avg Success: {summary['avg_success']:.4f}") in printed
+    md = (out / "results.md").read_text()
+    assert "## BARN Challenge protocol" in md
+    assert "| world_1 | 1 |" in md
+    assert (out / "world_0.png").stat().st_size > 10_000
+    assert (out / "world_1.png").is_file()
+    compare([out, out], ["a", "b"], tmp_path / "cmp")
+    assert "world_0" in (tmp_path / "cmp" / "compare.md").read_text()
+
+
+# -- the challenge's own worlds -------------------------------------------------------------
+
+@pytest.mark.shared
+def test_two_challenge_worlds_end_to_end(tmp_path, tiny_policy):
+    folder = BARN_CHALLENGE
+    worlds = load_barn_worlds(folder, (0, 50))
+    for w in worlds:  # the conversion puts the reference path between the cylinders
+        world = load_world(w.world)
+        centres = np.array([(c.x, c.y) for c in world.cylinders])
+        gaps = np.hypot(*(w.reference[1:-1, None, :] - centres[None]).transpose(2, 0, 1))
+        assert gaps.min() > 0.3
+        assert 10.0 < w.length < 20.0  # 10 m straight, plus the detours of the path
+    summary = run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out", ids="0,50"),
+                       log=lambda _: None)
+    assert summary["runs"] == 2
+    rows = read_result_dir(tmp_path / "out").rows
+    assert [r["world_idx"] for r in rows] == ["0", "50"]
+    assert [r["optimal_time"] for r in rows] == [f"{w.length / 2:.4f}" for w in worlds]
+    assert (tmp_path / "out" / "world_50.png").is_file()
