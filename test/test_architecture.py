@@ -126,3 +126,8 @@ def test_every_module_is_named_in_the_architecture_doc():
     actual = {m for m in MODULES if not m.endswith("__init__") and not m.endswith("__main__")}
     assert sorted(actual - documented) == [], f"modules missing from {DOC.name}"
     assert sorted(documented - actual) == [], f"{DOC.name} names modules that do not exist"
+
+
+def test_evaluation_commands_import_no_training():
+    """``difficulty`` lives in training/ beside the logs it reads; evaluate & co. need none."""
+    assert sorted(d for d in GRAPH["evaluation.commands"] if _area(d) == "training") == []
