@@ -180,7 +180,8 @@ def test_cli_inputs_that_are_fifos_are_rejected_in_one_line(tmp_path: Path, aren
     fifo = tmp_path / ("input.safetensors" if command == "evaluate" else "input.bag")
     os.mkfifo(fifo)
     paths = tmp_path / "paths.yaml"
-    paths.write_text("paths: []\n")
+    paths.write_text("world: race\npaths:\n  - {name: p1, start: [0, 0, 0], goal: [1, 1], "
+                     "optimal_distance: 1.5}\n")
     args = {"evaluate": ["evaluate", "--model", str(fifo), "--paths", str(paths), "--out",
                          str(tmp_path / "out")],
             "analyze": ["analyze", str(fifo), "--out", str(tmp_path / "out"), "--goal", "1",
