@@ -6,6 +6,7 @@ one ``shared`` test runs two of the challenge's own worlds.
 
 import json
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -332,3 +333,19 @@ def test_two_challenge_worlds_end_to_end(tmp_path, tiny_policy):
     assert [r["world_idx"] for r in rows] == ["0", "50"]
     assert [r["optimal_time"] for r in rows] == [f"{w.length / 2:.4f}" for w in worlds]
     assert (tmp_path / "out" / "world_50.png").is_file()
+
+
+@pytest.mark.ros
+def test_ros_backend_gives_the_in_process_results(tmp_path, tiny_policy, monkeypatch):
+    """``--backend ros`` (a private roscore + lock-step sim node) runs the same protocol."""
+    from ros_jackal_ext.paths import package_root
+
+    if not (package_root() / "catkin_ws/devel/setup.bash").is_file():
+        pytest.skip("catkin workspace not built (run ./setup.sh)")
+    monkeypatch.setenv("PATH", "/usr/bin:" + os.environ["PATH"])
+    folder = barn_folder(tmp_path / "b", ids=(0,))
+    for backend in ("sim", "ros"):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / backend, planner="global",
+                              backend=backend), log=lambda _: None)
+    sim, ros = ((tmp_path / b / "results.csv").read_text() for b in ("sim", "ros"))
+    assert sim == ros
