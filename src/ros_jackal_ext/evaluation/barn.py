@@ -488,14 +488,20 @@ def _record(world: BarnWorld, entry: dict[str, Any]) -> tuple[RunRecord, BarnOut
     return record, barn_outcome(samples.times, samples.poses, samples.collided, world.length)
 
 
+ROW_PRESET = "movebase"
+"""The preset of the usual score columns: its time limit is BARN's 100 s."""
+
+
 def barn_score() -> Any:
-    """The preset of the usual columns: movebase (100 s, as BARN), any contact ends the run."""
+    """The runner's limits, which never end a run before the protocol does.
+
+    A collision ends it (max_collisions 0, as BARN), the step cap lies past 100 s after a slow
+    start, distance is unbounded. Only the runner sees this; rows are scored with ROW_PRESET.
+    """
     from ros_jackal_ext.config import from_dict
     from ros_jackal_ext.evaluation.score import ScoreConfig, preset
 
-    fields = asdict(preset("movebase"))
-    # the runner's own limits must never end a run before the protocol: a collision ends it
-    # (max_collisions 0), the step cap lies past 100 s + a slow start, distance is unbounded
+    fields = asdict(preset(ROW_PRESET))
     fields["max_time_s"] = 2 * TIME_LIMIT_S + 1.0
     fields["max_collisions"] = 0
     fields["max_distance"] = 1e9
@@ -576,6 +582,7 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
     from ros_jackal_ext.atomic import atomic_write_text
     from ros_jackal_ext.evaluation.paths import PathSet, format_paths
     from ros_jackal_ext.evaluation.results import FIGURE_RUNS, write_result_dir
+    from ros_jackal_ext.evaluation.score import preset
 
     records, extra, described = [], [], []
     for w in worlds:
@@ -602,9 +609,10 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
     meta = {"paths": str(listing.resolve()), "model": str(settings.model),
             "worlds": str(settings.worlds.resolve()), "ids": settings.ids or "all",
             "runs": settings.runs, "seed": settings.seed, "planner": settings.planner,
-            "backend": settings.backend, "protocol": "barn", "label": label, "source": "live"}
+            "backend": settings.backend, "protocol": "barn", "preset": ROW_PRESET,
+            "label": label, "source": "live"}
     rows = [dict(r) for r in write_result_dir(
-        records, out, paths=PathSet(tuple(described), ""), score=barn_score(), meta=meta,
+        records, out, paths=PathSet(tuple(described), ""), score=preset(ROW_PRESET), meta=meta,
         title=f"BARN Challenge protocol: {Path(settings.model).name} on {len(worlds)} worlds",
         extra=extra, figure_order="metric", optimal={w.name: w.reference for w in worlds},
         notes=barn_markdown(extra, barn_summary(extra)))]
