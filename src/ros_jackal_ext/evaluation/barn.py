@@ -49,10 +49,11 @@ if TYPE_CHECKING:
     from ros_jackal_ext.evaluation.metrics import RunRecord
     from ros_jackal_ext.evaluation.paths import TestPath
 
-__all__ = ["BARN_GOAL", "BARN_START", "BarnOutcome", "BarnSettings", "BarnWorld",
-           "ProtocolClock", "add_parser", "barn_outcome", "barn_summary", "grid_to_metres",
-           "load_barn_worlds", "optimal_length", "parse_ids", "reference_path", "run_barn",
-           "start_pose"]
+__all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "JOURNAL", "ROW_PRESET", "SUMMARY_KEYS",
+           "BarnOutcome", "BarnSettings", "BarnWorld", "ProtocolClock", "add_parser",
+           "barn_columns", "barn_markdown", "barn_outcome", "barn_score", "barn_summary",
+           "grid_to_metres", "load_barn_worlds", "optimal_length", "parse_ids", "reference_path",
+           "report_line", "run_barn", "start_pose"]
 
 BARN_START = (-2.25, 3.0, 1.57)
 """run.py's INIT_POSITION: x (m), y (m), yaw (rad)."""
