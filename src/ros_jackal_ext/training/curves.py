@@ -240,7 +240,7 @@ def threshold_rows(groups: Sequence[RunGroup]) -> list[dict[str, str]]:
         per_run = [_thresholds(d) for d in group.logdirs]
         levels = sorted({level for t in per_run for level in t}, key=float)
         for level in levels:
-            reached = [t[level] for t in per_run if t.get(level)]
+            reached = [r for t in per_run if (r := t.get(level)) is not None]
             row = {"config": group.label, "success": f"{float(level):.0%}"}
             for key, unit, scale in (("env_steps", "steps", 1e3), ("wall_s", "min", 60.0)):
                 values = np.array([r[key] for r in reached], dtype=np.float64) / scale
