@@ -394,3 +394,19 @@ def test_a_forged_valid_episode_far_ahead_costs_quarantine_never_deletion(
     assert _quarantined(buffer) == [f"actor_0__episode_{s:08d}.safetensors" for s in range(3)]
     assert "expected a sequence number above 30 (the ledger), got 0" in _reason(
         buffer, "actor_0__episode_00000000.safetensors")
+
+
+def test_a_poll_that_fails_midway_counts_nothing_it_did_not_hand_over(tmp_path: Path) -> None:
+    """A full disk while writing ledger.json must not let a checkpoint claim unread episodes."""
+    buffer = _buffer(tmp_path)
+    _write(buffer, 0, range(3))
+    buffer.ledger_path.mkdir()  # the ledger cannot be replaced: write_ledger raises OSError
+    ingestor = Ingestor(buffer, SPEC, {0: -1})
+    with pytest.raises(OSError, match="Is a directory"):
+        ingestor.poll()
+    assert ingestor.ledger == {0: -1}  # nothing handed over, nothing counted
+    assert [s for s, _ in buffer.ingested(0)] == [0, 1, 2]
+    buffer.ledger_path.rmdir()
+    resumed = Ingestor(buffer, SPEC, ingestor.ledger)  # what a checkpoint would have held
+    resumed.recover()
+    assert [e.seq for e in resumed.poll()] == [0, 1, 2]

@@ -63,16 +63,24 @@ class Ingestor:
             self._turn += 1
         queues = [[(actor, seq, path) for seq, path in self.buffer.pending(actor)]
                   for actor in actors]
-        for round_ in itertools.zip_longest(*queues):
-            for item in round_:
-                if item is None or (max_steps is not None and steps >= max_steps):
-                    continue
-                episode = self._take(*item)
-                if episode is not None:
-                    episodes.append(episode)
-                    steps += episode.length
-        if episodes or self.quarantined:
-            self.buffer.write_ledger(self.ledger)
+        before = dict(self.ledger)
+        try:
+            for round_ in itertools.zip_longest(*queues):
+                for item in round_:
+                    if item is None or (max_steps is not None and steps >= max_steps):
+                        continue
+                    episode = self._take(*item)
+                    if episode is not None:
+                        episodes.append(episode)
+                        steps += episode.length
+            if episodes or self.quarantined:
+                self.buffer.write_ledger(self.ledger)
+        except BaseException:
+            # The caller never gets this poll's episodes: un-count them, so that a checkpoint
+            # written on the way out (the learner's finally) does not claim them. They wait in
+            # ingested/ and recover() puts them back in line.
+            self.ledger = before
+            raise
         return episodes
 
     def commit(self) -> None:
@@ -107,6 +115,6 @@ class Ingestor:
             self.buffer.quarantine(path, str(err))
             self.quarantined += 1
             return None
+        self.buffer.mark_ingested(path)  # first: if the move fails, nothing was counted
         self.ledger[actor] = seq
-        self.buffer.mark_ingested(path)
         return episode
