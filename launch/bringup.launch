@@ -1,12 +1,12 @@
 <?xml version="1.0"?>
 <!-- Sim node (real time) + policy node + RViz: click "2D Nav Goal" and watch the policy drive.
-       roslaunch ros_jackal_ext bringup.launch   (world_0, the shipped model extended)
+       roslaunch ros_jackal_ext bringup.launch   (world_0, the shipped model extended_fast)
        roslaunch ros_jackal_ext bringup.launch world:=world_3 model:=runs/x/policy.safetensors -->
 <launch>
   <arg name="world" default="world_0" doc="a name in worlds/ or a .world path"/>
-  <arg name="model" default="extended"
-       doc="a shipped model name (models/NAME.safetensors, see models/README.md; default: the
-            extended model) or an actor file written by save_policy, relative to the package root"/>
+  <arg name="model" default="extended_fast"
+       doc="a shipped model name (models/NAME.safetensors, see models/README.md; default: extended_fast, the
+            shipped model of configs/td3_extended_fast.yaml) or an actor file written by save_policy, relative to the package root"/>
   <arg name="rviz" default="true"/>
   <arg name="x" default="0"/>
   <arg name="y" default="0"/>

@@ -1,12 +1,12 @@
 <?xml version="1.0"?>
 <!-- The trained actor alone, against our sim node, Gazebo or a real Jackal:
-       roslaunch ros_jackal_ext policy.launch   (model:=extended, a shipped name)
+       roslaunch ros_jackal_ext policy.launch   (model:=extended_fast, a shipped name)
        roslaunch ros_jackal_ext policy.launch model:=runs/x/policy.safetensors
      Send goals with RViz's "2D Nav Goal" (/move_base_simple/goal, frame odom). -->
 <launch>
-  <arg name="model" default="extended"
-       doc="a shipped model name (models/NAME.safetensors, see models/README.md; default: the
-            extended model) or an actor file written by save_policy, relative to the package root"/>
+  <arg name="model" default="extended_fast"
+       doc="a shipped model name (models/NAME.safetensors, see models/README.md; default: extended_fast, the
+            shipped model of configs/td3_extended_fast.yaml) or an actor file written by save_policy, relative to the package root"/>
   <arg name="rate" default="5.0" doc="control rate (Hz), the env's 1 / time_step"/>
   <arg name="use_sim_time" default="true" doc="false on a real robot"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>

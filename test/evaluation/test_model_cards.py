@@ -194,8 +194,8 @@ DEVEL_SETUP = package_root() / "catkin_ws/devel/setup.bash"
 
 @pytest.mark.skipif(not DEVEL_SETUP.is_file(), reason="catkin workspace not built")
 @pytest.mark.parametrize(("launch", "model", "expected"), [
-    ("policy.launch", None, "/models/extended.safetensors"),
-    ("bringup.launch", None, "/models/extended.safetensors"),
+    ("policy.launch", None, "/models/extended_fast.safetensors"),
+    ("bringup.launch", None, "/models/extended_fast.safetensors"),
     ("policy.launch", "non_extended", "/models/non_extended.safetensors"),
     ("policy.launch", "runs/x/policy.safetensors", "runs/x/policy.safetensors"),
 ])

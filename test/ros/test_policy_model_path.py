@@ -26,3 +26,9 @@ def test_a_missing_actor_names_the_file_and_the_training_command(tmp_path: Path)
     with pytest.raises(ConfigError, match=r"nothing\.safetensors: ~policy: no such actor file.*"
                                           r"ros_jackal_ext train"):
         _resolve_model(str(missing))
+
+
+def test_a_model_name_resolves_to_the_shipped_file() -> None:
+    assert _resolve_model("extended_fast") == package_root() / "models/extended_fast.safetensors"
+    with pytest.raises(ConfigError, match="extended_fast"):  # an unknown name lists what exists
+        _resolve_model("no_such_model")

@@ -7,9 +7,10 @@ is built: the node needs only the config. Runs on ROS time
 (simulated with our sim node or Gazebo, wall time on a robot).
 
 Parameters (read once at start into :class:`PolicyNodeConfig`):
-    ~policy (str, required): actor file written by ``save_policy`` (safetensors); a relative
-        path is relative to the package root, e.g. the README run's
-        ``runs/td3_extended/logs/policy.safetensors``.
+    ~policy (str, required): a shipped model name (``extended_fast`` means
+        ``models/extended_fast.safetensors``) or an actor file written by ``save_policy``; a
+        relative path is relative to the package root, e.g. a README run's
+        ``runs/td3_extended/seed_14/logs/policy.safetensors``.
     ~rate (float, 5.0 Hz): control rate, the env's 1 / time_step.
     ~scan_timeout (float, 0.5 s): stop when the newest scan is older than this.
     ~stop_on_collision (bool, true): stop (status ``collided``) on a true /collision.
@@ -45,7 +46,7 @@ from ros_jackal_ext.config import from_dict, spec
 from ros_jackal_ext.envs.env_config import EnvConfig, env_config
 from ros_jackal_ext.envs.observation import OBS_SIZE, build_observation
 from ros_jackal_ext.errors import ConfigError, RosJackalExtError
-from ros_jackal_ext.paths import package_root
+from ros_jackal_ext.paths import is_model_name, package_root, resolve_model
 from ros_jackal_ext.rl_algos import load_policy
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.sim.geometry import Pose2D
@@ -168,10 +169,13 @@ class PolicyNode:
 
 
 def _resolve_model(name: str) -> Path:
-    """Resolve ``~policy``: relative paths start at the package root, not roslaunch's ~/.ros.
+    """Resolve ``~policy``: a model name to models/, relative paths from the package root.
 
-    That is where the README's ``ros_jackal_ext train`` writes ``runs/<config>/logs/``.
+    The package root, not roslaunch's ~/.ros, is where the README's ``ros_jackal_ext train``
+    writes ``runs/<config>/seed_<N>/logs/``. An unknown name lists the shipped ones.
     """
+    if is_model_name(name):
+        return resolve_model(name)
     path = Path(name)
     if not path.is_absolute():
         path = package_root() / path
