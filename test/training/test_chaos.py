@@ -16,7 +16,7 @@ the content alive whatever the learner deletes). At the end every real episode m
 final checkpoint's replay buffer exactly once, or still pending in its actor's folder, by content
 hash; no real episode may be quarantined; and every process must have exited by itself.
 
-CI runs 3 schedules; ``ROS_JACKAL_EXT_LONG=1`` adds the 20-schedule run (marker ``long``; seeds
+CI runs 3 schedules; ``pytest -m long`` runs the 20-schedule run (marker ``long``; seeds
 100-119, or ``ROS_JACKAL_EXT_CHAOS_SEEDS=first-last`` to split it over parallel runs), whose
 result table is in docs/buffer_protocol.md.
 """
@@ -413,10 +413,8 @@ def test_chaos_schedule_loses_nothing_and_nothing_hangs(tmp_path: Path, arena_wo
     assert outcome.in_replay > 0
 
 
-@pytest.mark.long
+@pytest.mark.long  # deselected by default (pyproject addopts): pytest -m long runs it
 @pytest.mark.timeout(4 * 3600)
-@pytest.mark.skipif(not os.environ.get("ROS_JACKAL_EXT_LONG"),
-                    reason="the 20-schedule chaos run: set ROS_JACKAL_EXT_LONG=1")
 def test_chaos_twenty_schedules(tmp_path: Path, arena_world: Path) -> None:
     first, last = (int(v) for v in os.environ.get("ROS_JACKAL_EXT_CHAOS_SEEDS",
                                                   "100-119").split("-"))  # split across runs
