@@ -1,37 +1,29 @@
-"""End to end: `ros_jackal_ext train` (learner + 2 actor processes) must beat a random policy.
+"""End to end: `ros_jackal_ext train` with configs/td3_extended_fast.yaml learns the thesis task.
 
-The world is an open field (four thin posts 30 m apart), the goals 1.5-3 m away, so the LiDAR
-mostly reads its clip range and the task is steering to the goal. The random baseline is
-measured here, in the same env with the same episode seeds as the actors' first episodes.
-Upstream's thesis settings (gamma 0.99, lr 1e-5, 512-wide networks) need millions of steps; the
-test uses small networks, gamma 0.9 and larger learning rates to learn in a few minutes.
-Collection is lockstep (actors.lockstep), so the run is the same on every try: a flaky pass
-or fail from process timing is impossible, and a change in the result means a change in code.
+The run is the shipped fast config on its real task (the 16 worlds, randomized 8-11 m goals, the
+0.5 m success radius), cut to a fixed step budget and run with 2 actors in lockstep, so it is the
+same run on every try: a change in its result means a change in code, never process timing.
+There is no time assertion (speed is measured in bench/ and BENCHMARKS.md). The random baseline
+is measured here, in the same env with the same episode seeds as the actors' first episodes.
 """
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
 import yaml
-from conftest import cli, run_config_dict
+from conftest import cli
 
-from ros_jackal_ext.sim.geometry import Cylinder, World
-from ros_jackal_ext.sim.sdf import save_world
-from ros_jackal_ext.training.actor import episode_seed, make_env
+from ros_jackal_ext.config import load_yaml
+from ros_jackal_ext.paths import configs_dir
+from ros_jackal_ext.training.actor import episode_seed, make_env, world_for_episode
 from ros_jackal_ext.training.config import run_config_from_dict
 from ros_jackal_ext.training.curves import load_scalar
 
-STEPS = 50_000
-
-
-def _field(path: Path) -> Path:
-    half = 15.0
-    posts = tuple(Cylinder(f"post_{i}", x, y, 0.1) for i, (x, y) in
-                  enumerate([(-half, -half), (half, -half), (half, half), (-half, half)]))
-    save_world(World(name="open_field", cylinders=posts), path)
-    return path
+STEPS = 80_000
+"""Env steps of the run (td3_extended_fast.yaml passes 50 % success near 75k with 6 actors)."""
 
 
 def _random_success(config_data: dict, episodes: int) -> float:
@@ -40,8 +32,10 @@ def _random_success(config_data: dict, episodes: int) -> float:
     env.action_space.seed(0)
     successes = 0
     for i in range(episodes):
-        env.reset(seed=episode_seed(config.env.seed, i % 2, i // 2),
-                  options={"world": config.env.worlds[0]})
+        actor, seq = i % 2, i // 2
+        env.reset(seed=episode_seed(config.env.seed, actor, seq),
+                  options={"world": world_for_episode(config.env.worlds, config.env.seed,
+                                                      actor, seq)})
         done, info = False, {}
         while not done:
             _, _, terminated, truncated, info = env.step(env.action_space.sample())
@@ -52,25 +46,25 @@ def _random_success(config_data: dict, episodes: int) -> float:
 
 
 @pytest.mark.slow
-def test_training_beats_a_random_policy(tmp_path: Path) -> None:
-    world = _field(tmp_path / "open_field.world")
-    data = run_config_dict(world, td3={"hidden": 64, "gamma": 0.9, "n_step": 4,
-                                       "actor_lr": 3e-5, "critic_lr": 1e-4},
-                           training={"max_steps": STEPS, "pre_collect": 1000,
-                                     "collect_per_step": 500, "update_per_step": 500,
-                                     "checkpoint_interval": 1000, "stats_window": 100},
-                           actors={"lockstep": True})
-    config_path = tmp_path / "learn.yaml"
+def test_fast_config_beats_a_random_policy(tmp_path: Path) -> None:
+    data = load_yaml(configs_dir() / "td3_extended_fast.yaml")
+    data["training"]["max_steps"] = STEPS
+    data["training"]["checkpoint_interval"] = 1000
+    data["actors"]["lockstep"] = True
+    config_path = tmp_path / "fast.yaml"
     config_path.write_text(yaml.safe_dump(data))
-    random_rate = _random_success(data, 200)
+    random_rate = _random_success(data, 100)
 
     train = cli("train", "--config", str(config_path), "--actors", "2",
                 "--buffer", str(tmp_path / "buffer"), "--logdir", str(tmp_path / "logs"))
-    out, _ = train.communicate(timeout=600)
+    out, _ = train.communicate(timeout=900)
     assert train.returncode == 0, out.decode()[-3000:]
 
-    steps, success = load_scalar(tmp_path / "logs", "train/Success")
-    assert steps[-1] >= STEPS
-    learned = float(success[-1])  # the last 100 episodes
-    assert random_rate < 0.3
-    assert learned > random_rate + 0.3, f"random {random_rate:.2f}, trained {learned:.2f}"
+    progress = json.loads((tmp_path / "logs" / "progress.json").read_text())
+    assert progress["phase"] == "finished"
+    assert progress["env_steps"] >= STEPS
+    learned = float(progress["success"])  # the last 300 episodes, at the stop
+    _, curve = load_scalar(tmp_path / "logs", "train/Success")  # TensorBoard shows the rise
+    assert curve[-1] > curve[0] + 0.2
+    assert random_rate < 0.05
+    assert learned > random_rate + 0.25, f"random {random_rate:.2f}, trained {learned:.2f}"
