@@ -230,7 +230,8 @@ class Chaos:
 
     def fill(self) -> None:
         self.ballast = self.buffer_path / "ballast"
-        with self.ballast.open("wb") as handle, contextlib.suppress(OSError):
+        # an already full disk may refuse the ballast file itself: that is full enough
+        with contextlib.suppress(OSError), self.ballast.open("wb") as handle:
             while True:
                 handle.write(b"\0" * (1 << 16))
                 handle.flush()
@@ -281,7 +282,7 @@ class Chaos:
                 pytest.fail(f"seed {self.seed}: hung at {now[0]} steps, {now[1]} episodes:\n"
                             f"{self._tail('learner')}")
             if self.ballast is not None and time.monotonic() >= self.free_at:
-                self.ballast.unlink()
+                self.ballast.unlink(missing_ok=True)
                 self.ballast = None
             code = self.learner.poll()
             if code == 0:

@@ -92,6 +92,9 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
     from ros_jackal_ext.rl_algos import nets, serialize
 
     buffer = BufferDir(root)
+
+    def finished() -> bool:  # told to stop, or the learner has finished the run
+        return should_stop() or buffer.stop_requested()
     config, run_id = _wait_for_run(buffer, should_stop)
     torch.set_num_threads(config.actors.torch_threads)
     env = make_env(config)
@@ -129,13 +132,20 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
                                episode_seed(config.env.seed, actor_id, seq), should_stop)
             if episode is None:
                 break
-            seq = _publish(buffer, episode, config, should_stop)
-            round_steps += episode.length
-            retry_when_disk_full(
-                functools.partial(buffer.save_actor_state, actor_id, seq, round_version,
-                                  round_steps),
-                buffer.actor_dir(actor_id) / "state.json", config.actors.disk_full_timeout_s,
-                should_stop)
+            try:  # a full disk is waited out, unless the run ends meanwhile
+                seq = _publish(buffer, episode, config, finished)
+                round_steps += episode.length
+                retry_when_disk_full(
+                    functools.partial(buffer.save_actor_state, actor_id, seq, round_version,
+                                      round_steps),
+                    buffer.actor_dir(actor_id) / "state.json", config.actors.disk_full_timeout_s,
+                    finished)
+            except BufferError:
+                if should_stop() or not buffer.stop_requested():
+                    raise
+                log.warning("actor %d: the learner finished while the disk was full; episode "
+                            "%d (never to be read) is not written", actor_id, episode.seq)
+                break
             episodes += 1
             steps += episode.length
     finally:
