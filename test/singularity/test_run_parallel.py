@@ -32,10 +32,13 @@ def launch(tmp_path: Path, actors: int, max_steps: int, *, learner_gpu: bool = F
            "STANDIN_LOG": str(tmp_path / "containers.txt"), "STANDIN_REPO": str(REPO),
            "LOGDIR": str(tmp_path / "logging"), "LEARNER_GPU": "1" if learner_gpu else "0"}
     # its own session, so the test can send Ctrl-C to the whole process group as a terminal does
+    # As from a terminal: SIGINT at its default. The test process may ignore it by now (a library
+    # earlier in the suite can), and bash can never trap a signal ignored at its start.
     return subprocess.Popen([str(SCRIPT), str(image), str(tmp_path / "buffer"), str(actors), "--",
                              "--config", str(CONFIG), "--max-steps", str(max_steps)],
                             env=env, start_new_session=True, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+                            stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
 def containers(tmp_path: Path) -> dict[str, tuple[int, str]]:
