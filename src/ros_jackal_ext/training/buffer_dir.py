@@ -37,6 +37,7 @@ from typing import Any, TypeVar
 import safetensors.torch
 import torch
 import yaml
+from safetensors.torch import load as load_safetensors  # bytes -> tensors, never unpickles
 
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text, is_temporary
 from ros_jackal_ext.errors import BufferError
@@ -518,7 +519,7 @@ def _require_real_dir(path: Path) -> None:
 def _read_policy(path: Path) -> Policy:
     try:
         data = read_regular_bytes(path, limit=POLICY_LIMIT, no_follow=True)
-        tensors = safetensors.torch.load(data)
+        tensors = load_safetensors(data)
         length = int.from_bytes(data[:8], "little")
         header = json.loads(data[8:8 + length]).get("__metadata__") or {}
     except FileNotFoundError:
