@@ -10,9 +10,20 @@ from ros_jackal_ext.paths import worlds_dir
 from ros_jackal_ext.sim.geometry import Bounds, Cylinder, World
 from ros_jackal_ext.sim.sdf import load_world
 from ros_jackal_ext.sim.worldgen import barn_world, custom_world, generate_all, race_world
-from ros_jackal_ext.sim.worldgen.barn import BARN_GOAL, BARN_START, check_region
+from ros_jackal_ext.sim.worldgen.barn import (
+    BARN_GOAL,
+    BARN_START,
+    CHALLENGE_FIELD_COUNTS,
+    CHALLENGE_GOAL,
+    CHALLENGE_START,
+    challenge_like_world,
+    check_region,
+    field_count,
+)
 from ros_jackal_ext.sim.worldgen.custom import HALF, LAYOUTS, interior
 from ros_jackal_ext.sim.worldgen.raster import connected, rasterise, task_stats
+
+BARN_CHALLENGE = Path(__file__).resolve().parents[3] / "shared/reference_worlds/barn_challenge"
 
 THESIS_RADII = {0.14, 0.22, 0.30, 0.13}
 
@@ -69,6 +80,34 @@ def test_barn_world_layout_and_path(index: int) -> None:
     assert math.dist(BARN_START[:2], BARN_GOAL) == pytest.approx(10.0)
 
 
+@pytest.mark.parametrize("index", [0, 9, 123])
+def test_challenge_like_world_uses_the_challenge_grid_and_task(index: int) -> None:
+    world = challenge_like_world(index)
+    assert world == challenge_like_world(index)
+    field = [c for c in world.cylinders if c.y > 4.95]
+    rows = {round((c.y - 5.025) / 0.15, 6) for c in field}
+    assert rows <= set(range(31))  # the challenge's 31 rows at y = 5.025 + 0.15 r
+    assert {round((c.x + 4.425) / 0.15, 6) for c in field} <= set(range(30))
+    assert CHALLENGE_FIELD_COUNTS[0] - 4 <= field_count(world) <= CHALLENGE_FIELD_COUNTS[-1] + 11
+    assert connected(world, check_region(), CHALLENGE_START[:2], CHALLENGE_GOAL)
+
+
+def test_challenge_like_counts_follow_the_challenge_distribution() -> None:
+    counts = np.array([field_count(challenge_like_world(i)) for i in range(60)])
+    quartiles = np.percentile(counts, [25, 50, 75])
+    target = np.interp([0.25, 0.5, 0.75], np.linspace(0, 1, len(CHALLENGE_FIELD_COUNTS)),
+                       CHALLENGE_FIELD_COUNTS)
+    assert np.all(np.abs(quartiles - target) < 0.15 * target), (quartiles, target)
+    assert counts.max() > 170  # the dense tail is drawn too, not only the bulk
+
+
+@pytest.mark.shared
+def test_challenge_field_counts_are_the_shared_worlds_quantiles() -> None:
+    counts = [field_count(load_world(BARN_CHALLENGE / f"world_{i}.world")) for i in range(100)]
+    quantiles = np.percentile(counts, np.arange(0, 101, 5))
+    assert quantiles == pytest.approx(CHALLENGE_FIELD_COUNTS, abs=0.01)
+
+
 def test_race_world_walls_are_closed_for_the_robot() -> None:
     world = race_world()
     assert len(world.boxes) > 60
@@ -81,7 +120,8 @@ def test_race_world_walls_are_closed_for_the_robot() -> None:
 def test_committed_worlds_match_the_generators(tmp_path: Path) -> None:
     generate_all(tmp_path)
     for rel in ("world_0.world", "world_15.world", "barn/world_59.world", "race.world",
-                "barn/split.yaml"):
+                "barn/split.yaml", "barn_challenge_like/world_0.world",
+                "barn_challenge_like/world_199.world"):
         assert (tmp_path / rel).read_bytes() == (worlds_dir() / rel).read_bytes(), rel
     split = yaml.safe_load((worlds_dir() / "barn" / "split.yaml").read_text())
     assert len(split["train"]) == 50

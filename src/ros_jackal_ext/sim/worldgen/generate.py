@@ -19,7 +19,13 @@ from ros_jackal_ext.errors import WorldError
 from ros_jackal_ext.paths import worlds_dir
 from ros_jackal_ext.sim.geometry import World
 from ros_jackal_ext.sim.sdf import save_world
-from ros_jackal_ext.sim.worldgen.barn import BARN_GOAL, BARN_START, barn_world
+from ros_jackal_ext.sim.worldgen.barn import (
+    BARN_GOAL,
+    BARN_START,
+    barn_world,
+    challenge_like_world,
+    field_count,
+)
 from ros_jackal_ext.sim.worldgen.custom import LAYOUTS, custom_world, interior
 from ros_jackal_ext.sim.worldgen.heldout import HELDOUT_LAYOUTS, HELDOUT_SEED, heldout_world
 from ros_jackal_ext.sim.worldgen.race import race_world
@@ -33,6 +39,8 @@ MIN_CLEAR_FRACTION = 0.08
 MIN_PAIR_FRACTION = 0.05
 """Least share of random pairs of such points that are 8-11 m apart and connected."""
 BARN_COUNT, BARN_TEST = 60, 10
+CHALLENGE_LIKE_COUNT = 200
+"""Training worlds of configs/td3_barn.yaml (barn_challenge_like/world_<i>.world)."""
 
 
 class WorldReport(NamedTuple):
@@ -61,6 +69,12 @@ def generate_all(out: Path | None = None, seed: int = 0) -> list[WorldReport]:
         save_world(world, path)
         reports.append(WorldReport(path, world.num_obstacles, "BARN cellular automaton"))
     atomic_write_text(out / "barn" / "split.yaml", _split_yaml(seed))
+    for index in range(CHALLENGE_LIKE_COUNT):
+        world = challenge_like_world(index, seed)
+        path = out / "barn_challenge_like" / f"{world.name}.world"
+        save_world(world, path)
+        reports.append(WorldReport(path, world.num_obstacles,
+                                   f"BARN challenge-like, {field_count(world)} field cylinders"))
     race = race_world()
     save_world(race, out / "race.world")
     reports.append(WorldReport(out / "race.world", race.num_obstacles, "race"))
@@ -143,4 +157,5 @@ def print_reports(reports: Sequence[WorldReport]) -> None:
     others = [r for r in reports if r.clear_fraction is None]
     if not others:
         return
-    print(f"+ {len(others)} more worlds (BARN-style, race) in {others[0].path.parent.parent}")
+    print(f"+ {len(others)} more worlds (BARN-style, challenge-like, race) in "
+          f"{others[0].path.parent.parent}")
