@@ -15,7 +15,7 @@ import pytest
 from ros_jackal_ext.sim.geometry import Box, World
 from ros_jackal_ext.sim.sdf import save_world
 from ros_jackal_ext.training.config import RunConfig, run_config_from_dict
-from ros_jackal_ext.training.episode_file import Episode
+from ros_jackal_ext.training.episode_file import CollectedEpisode
 
 OBS_DIM = 724
 
@@ -60,11 +60,11 @@ def make_config(world: Path, **sections: dict[str, Any]) -> RunConfig:
 
 
 def synthetic_episode(actor_id: int, seq: int, run_id: str, length: int = 12,
-                      stack: int = 1) -> Episode:
+                      stack: int = 1) -> CollectedEpisode:
     """An episode whose rewards encode (actor, seq, t) uniquely: replay contents are checkable."""
     rng = np.random.default_rng([actor_id, seq])
     rewards = (actor_id * 100_000 + seq * 100 + np.arange(length)).astype(np.float32)
-    return Episode(
+    return CollectedEpisode(
         observations=rng.uniform(-1, 1, (length + 1, stack, OBS_DIM)).astype(np.float32),
         actions=rng.uniform(-1, 1, (length, 2)).astype(np.float32), rewards=rewards,
         terminated=seq % 2 == 0, truncated=seq % 2 == 1, actor_id=actor_id, seq=seq,

@@ -9,7 +9,7 @@ from conftest import cli, make_config, wait_for
 
 from ros_jackal_ext.rl_algos.nets import Actor
 from ros_jackal_ext.training.actor import episode_seed, run_actor, world_for_episode
-from ros_jackal_ext.training.buffer_dir import BufferDir, Policy
+from ros_jackal_ext.training.buffer_dir import BufferDir, PublishedActor
 from ros_jackal_ext.training.episode_file import EpisodeSpec
 from ros_jackal_ext.training.ingest import Ingestor
 
@@ -34,7 +34,7 @@ def test_worlds_are_covered_evenly_and_deterministically() -> None:
 def _publish(buffer: BufferDir, config) -> None:
     buffer.write_run(config.to_dict(), RUN)
     weights = Actor(config.td3.sizes).state_dict()
-    buffer.publish_policy(Policy(1, weights, {"exploration_noise": 0.3}))
+    buffer.publish_policy(PublishedActor(1, weights, {"exploration_noise": 0.3}))
 
 
 def test_actor_writes_valid_episodes_in_the_scheduled_worlds(tmp_path: Path,

@@ -19,10 +19,10 @@ WRITER = f"""
 import dataclasses, sys
 import numpy as np
 from ros_jackal_ext.training.buffer_dir import BufferDir
-from ros_jackal_ext.training.episode_file import Episode, write_episode
+from ros_jackal_ext.training.episode_file import CollectedEpisode, write_episode
 buffer = BufferDir(sys.argv[1])
 rng = np.random.default_rng(0)
-base = Episode(observations=rng.uniform(-1, 1, ({STEPS} + 1, 1, 724)).astype(np.float32),
+base = CollectedEpisode(observations=rng.uniform(-1, 1, ({STEPS} + 1, 1, 724)).astype(np.float32),
                actions=np.zeros(({STEPS}, 2), np.float32), rewards=np.ones({STEPS}, np.float32),
                terminated=False, truncated=True, actor_id=0, seq=0, run_id="{RUN}", world="w",
                policy_version=0, seed=0, info=dict(success=0, collision=0, time=1, length={STEPS},

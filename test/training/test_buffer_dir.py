@@ -8,7 +8,7 @@ import torch
 from conftest import synthetic_episode
 
 from ros_jackal_ext.errors import BufferError
-from ros_jackal_ext.training.buffer_dir import BufferDir, Policy
+from ros_jackal_ext.training.buffer_dir import BufferDir, PublishedActor
 from ros_jackal_ext.training.episode_file import EpisodeSpec, write_episode
 from ros_jackal_ext.training.ingest import Ingestor
 
@@ -16,8 +16,8 @@ RUN = "run_b"
 SPEC = EpisodeSpec(RUN, 1, 724)
 
 
-def _policy(version: int) -> Policy:
-    return Policy(version, {"w": torch.full((3, 2), float(version))},
+def _policy(version: int) -> PublishedActor:
+    return PublishedActor(version, {"w": torch.full((3, 2), float(version))},
                   {"exploration_noise": 0.1, "sizes": {"hidden": 3}})
 
 

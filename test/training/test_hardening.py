@@ -17,7 +17,7 @@ from conftest import synthetic_episode
 
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.training import actor as actor_mod
-from ros_jackal_ext.training.buffer_dir import BufferDir, Policy
+from ros_jackal_ext.training.buffer_dir import BufferDir, PublishedActor
 from ros_jackal_ext.training.config import ActorsSection, RunConfig
 from ros_jackal_ext.training.episode_file import EpisodeSpec, read_episode, write_episode
 from ros_jackal_ext.training.ingest import Ingestor
@@ -105,10 +105,10 @@ def test_a_stop_json_is_stale_once_newer_weights_exist(tmp_path: Path) -> None:
 
     buffer = _buffer(tmp_path)
     weights = {"w": torch.zeros(2)}
-    buffer.publish_policy(Policy(7, weights, {}))
+    buffer.publish_policy(PublishedActor(7, weights, {}))
     buffer.request_stop("reached 9000 env steps", 7)
     assert buffer.stop_requested()
-    buffer.publish_policy(Policy(8, weights, {}))  # a resumed learner's first publication
+    buffer.publish_policy(PublishedActor(8, weights, {}))  # a resumed learner's first publication
     assert not buffer.stop_requested()
     buffer.request_stop("reached 14000 env steps", 8)
     assert buffer.stop_requested()
@@ -321,7 +321,7 @@ def test_corrupt_actor_and_learner_files_are_recovered_from_disk(
     state.write_text(json.dumps({"next_seq": "many"}))
     assert buffer.next_seq(0) == 4
     for version in (1, 2):
-        buffer.publish_policy(Policy(version, {"w": torch.full((2,), float(version))}, {}))
+        buffer.publish_policy(PublishedActor(version, {"w": torch.full((2,), float(version))}, {}))
     (buffer.policy_dir / "latest.json").write_text("{")
     assert buffer.latest_policy_version() == 2  # the newest weights on disk
     assert float(buffer.load_policy().tensors["w"][0]) == 2.0
@@ -363,7 +363,7 @@ def test_a_symlinked_policy_folder_is_an_error_not_written_through(tmp_path: Pat
     buffer.policy_dir.symlink_to(outside)
     for version in range(2, 4):  # publishing would also prune old versions out there
         with pytest.raises(BufferError, match=r"policy: expected a directory \(not a symlink\)"):
-            buffer.publish_policy(Policy(version, {"w": torch.zeros(1)}, {}), keep=1)
+            buffer.publish_policy(PublishedActor(version, {"w": torch.zeros(1)}, {}), keep=1)
     assert sorted(p.name for p in outside.iterdir()) == ["actor_00000001.safetensors"]
 
 

@@ -18,7 +18,7 @@ from conftest import cli, run_config_dict, wait_for
 
 from ros_jackal_ext.rl_algos.nets import Actor
 from ros_jackal_ext.training import checkpoints as ckpt
-from ros_jackal_ext.training.buffer_dir import BufferDir, Policy
+from ros_jackal_ext.training.buffer_dir import BufferDir, PublishedActor
 from ros_jackal_ext.training.curves import load_scalars
 from ros_jackal_ext.training.episode_file import EpisodeSpec
 from ros_jackal_ext.training.ingest import Ingestor
@@ -74,7 +74,7 @@ def _publish(buffer: BufferDir, config: dict, version: int, round_steps: int) ->
     if version == 1:
         buffer.write_run(run.to_dict(), RUN)
     weights = Actor(run.td3.sizes).state_dict()
-    buffer.publish_policy(Policy(version, weights, {"exploration_noise": 0.3,
+    buffer.publish_policy(PublishedActor(version, weights, {"exploration_noise": 0.3,
                                                     "round_steps": round_steps}))
 
 

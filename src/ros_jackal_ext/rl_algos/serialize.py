@@ -32,7 +32,7 @@ from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
 __all__ = ["Policy", "flatten_optimizer", "load_module", "load_optimizer", "load_policy",
            "mismatch", "save_policy", "strip_prefix"]
 
-POLICY_FORMAT = "ros_jackal_ext.actor/1"
+ACTOR_FILE_FORMAT = "ros_jackal_ext.actor/1"
 _META_KEY = "ros_jackal_ext"
 
 
@@ -96,7 +96,7 @@ def load_optimizer(optimizer: torch.optim.Optimizer, tensors: Mapping[str, torch
 def save_policy(path: str | Path, actor: Actor, action_low: Sequence[float],
                 action_high: Sequence[float]) -> None:
     """Write the deployable actor: weights + JSON (sizes, env action bounds), atomically."""
-    meta = {"format": POLICY_FORMAT, "sizes": to_dict(actor.sizes),
+    meta = {"format": ACTOR_FILE_FORMAT, "sizes": to_dict(actor.sizes),
             "action_low": [float(v) for v in action_low],
             "action_high": [float(v) for v in action_high]}
     tensors = {k: v.detach().cpu().contiguous() for k, v in actor.state_dict().items()}
@@ -138,8 +138,8 @@ def load_policy(path: str | Path) -> Policy:
     except (KeyError, json.JSONDecodeError) as err:
         msg = f"expected JSON metadata under '{_META_KEY}'"
         raise ConfigError(msg, where=file, field="metadata") from err
-    if meta.get("format") != POLICY_FORMAT:
-        mismatch(str(file), "metadata.format", repr(POLICY_FORMAT), repr(meta.get("format")))
+    if meta.get("format") != ACTOR_FILE_FORMAT:
+        mismatch(str(file), "metadata.format", repr(ACTOR_FILE_FORMAT), repr(meta.get("format")))
     sizes = from_dict(NetSizes, meta["sizes"], where=file, prefix="metadata.sizes")
     low = np.asarray(meta["action_low"], dtype=np.float32)
     high = np.asarray(meta["action_high"], dtype=np.float32)

@@ -25,7 +25,7 @@ import numpy as np
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.training.buffer_dir import BufferDir, retry_when_disk_full
 from ros_jackal_ext.training.config import RunConfig, run_config_from_dict
-from ros_jackal_ext.training.episode_file import Episode, write_episode
+from ros_jackal_ext.training.episode_file import CollectedEpisode, write_episode
 
 __all__ = ["ActorReport", "episode_seed", "make_env", "run_actor", "world_for_episode"]
 
@@ -180,7 +180,7 @@ def _free_seq(buffer: BufferDir, actor_id: int, seq: int) -> int:
     return seq
 
 
-def _publish(buffer: BufferDir, episode: Episode, config: RunConfig,
+def _publish(buffer: BufferDir, episode: CollectedEpisode, config: RunConfig,
              should_stop: Callable[[], bool]) -> int:
     """Write the episode under the first free number from its own; returns the next number.
 
@@ -231,7 +231,7 @@ def _wait_for_slot(buffer: BufferDir, actor_id: int, config: RunConfig,
 
 def _rollout(env: Any, policy: Any, world: str, noise: float, actor_id: int, seq: int,
              run_id: str, version: int, seed: int, should_stop: Callable[[], bool]
-             ) -> Episode | None:
+             ) -> CollectedEpisode | None:
     """One episode with pi(s) + N(0, noise) in [-1, 1]; None if stopped midway."""
     from ros_jackal_ext.rl_algos.actions import explore, scale_action
 
@@ -256,7 +256,7 @@ def _rollout(env: Any, policy: Any, world: str, noise: float, actor_id: int, seq
                "time": float(info.get("time", 0.0)), "length": float(len(actions)),
                "return": float(np.sum(rewards)),
                "distance": float(info.get("distance_traveled", 0.0))}
-    return Episode(
+    return CollectedEpisode(
         observations=np.stack(observations).reshape(-1, sizes.stack_frame, sizes.obs_dim),
         actions=np.stack(actions), rewards=np.asarray(rewards, dtype=np.float32),
         terminated=bool(terminated), truncated=bool(truncated), actor_id=actor_id, seq=seq,

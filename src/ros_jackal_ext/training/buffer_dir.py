@@ -43,13 +43,13 @@ from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text, is_temp
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.files import NotRegularFileError, file_kind, read_regular_bytes
 
-__all__ = ["POLICY_FORMAT", "BufferDir", "Policy", "retry_when_disk_full", "storage_error",
-           "storage_errors"]
+__all__ = ["PUBLISHED_ACTOR_FORMAT", "BufferDir", "PublishedActor", "retry_when_disk_full",
+           "storage_error", "storage_errors"]
 
 log = logging.getLogger(__name__)
 
-POLICY_FORMAT = "ros_jackal_ext.policy"
-POLICY_VERSION = 1
+PUBLISHED_ACTOR_FORMAT = "ros_jackal_ext.policy"
+PUBLISHED_ACTOR_VERSION = 1
 # used with fullmatch only: "$" would accept a name that ends in a newline
 _EPISODE_RE = re.compile(r"episode_(\d{8,})\.safetensors")
 _ACTOR_RE = re.compile(r"actor_(\d+)")
@@ -61,7 +61,7 @@ POLICY_LIMIT = 256 << 20
 
 
 @dataclass(frozen=True)
-class Policy:
+class PublishedActor:
     """Actor weights as shipped to the actors."""
 
     version: int
@@ -291,11 +291,11 @@ class BufferDir:
             log.warning("%s", message)
 
     # ----------------------------------------------------------------- policy
-    def publish_policy(self, policy: Policy, *, keep: int = 3) -> None:
+    def publish_policy(self, policy: PublishedActor, *, keep: int = 3) -> None:
         """Write weights version ``policy.version``, point latest.json at it, prune old ones."""
         name = f"actor_{policy.version:08d}.safetensors"
         _require_real_dir(self.policy_dir)
-        meta = {"format": POLICY_FORMAT, "version": str(POLICY_VERSION),
+        meta = {"format": PUBLISHED_ACTOR_FORMAT, "version": str(PUBLISHED_ACTOR_VERSION),
                 "policy": json.dumps({**policy.meta, "version": policy.version})}
         tensors = {k: v.detach().to("cpu").contiguous() for k, v in policy.tensors.items()}
         atomic_write_bytes(self.policy_dir / name, safetensors.torch.save(tensors, metadata=meta))
@@ -322,7 +322,7 @@ class BufferDir:
                         "disk (%s)", pointer, err, files[-1][1].name if files else "none")
             return files[-1][0] if files else None
 
-    def load_policy(self, retries: int = 5) -> Policy | None:
+    def load_policy(self, retries: int = 5) -> PublishedActor | None:
         """The newest published weights, or None before the first publication.
 
         A version may be pruned between reading latest.json and opening it; then the pointer is
@@ -516,7 +516,7 @@ def _require_real_dir(path: Path) -> None:
         raise BufferError(msg, where=path)
 
 
-def _read_policy(path: Path) -> Policy:
+def _read_policy(path: Path) -> PublishedActor:
     try:
         data = read_regular_bytes(path, limit=POLICY_LIMIT, no_follow=True)
         tensors = load_safetensors(data)
@@ -529,12 +529,13 @@ def _read_policy(path: Path) -> Policy:
     except Exception as err:  # safetensors' own error type for a bad header or size
         msg = f"expected a complete safetensors file, got {err}"
         raise BufferError(msg, where=path) from err
-    if header.get("format") != POLICY_FORMAT or header.get("version") != str(POLICY_VERSION):
-        msg = f"expected {POLICY_FORMAT} v{POLICY_VERSION}, got {header!r}"
+    expected = (PUBLISHED_ACTOR_FORMAT, str(PUBLISHED_ACTOR_VERSION))
+    if (header.get("format"), header.get("version")) != expected:
+        msg = f"expected {PUBLISHED_ACTOR_FORMAT} v{PUBLISHED_ACTOR_VERSION}, got {header!r}"
         raise BufferError(msg, where=path, field="format")
     try:
         meta = json.loads(header["policy"])
     except (KeyError, TypeError, json.JSONDecodeError) as err:
         msg = f"expected JSON metadata under 'policy', got {err}"
         raise BufferError(msg, where=path, field="policy") from err
-    return Policy(version=int(meta.pop("version")), tensors=tensors, meta=meta)
+    return PublishedActor(version=int(meta.pop("version")), tensors=tensors, meta=meta)

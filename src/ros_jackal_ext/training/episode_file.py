@@ -34,7 +34,7 @@ from ros_jackal_ext.atomic import atomic_write_bytes
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.files import NotRegularFileError, open_regular
 
-__all__ = ["EPISODE_FORMAT", "EPISODE_VERSION", "INFO_KEYS", "Episode", "EpisodeSpec",
+__all__ = ["EPISODE_FORMAT", "EPISODE_VERSION", "INFO_KEYS", "CollectedEpisode", "EpisodeSpec",
            "read_episode", "write_episode"]
 
 EPISODE_FORMAT = "ros_jackal_ext.episode"
@@ -57,7 +57,7 @@ class EpisodeSpec:
 
 
 @dataclass(frozen=True)
-class Episode:
+class CollectedEpisode:
     """A complete episode, as an actor collected it."""
 
     observations: np.ndarray  # float32 [T + 1, stack, obs]
@@ -80,7 +80,7 @@ class Episode:
         return int(self.actions.shape[0])
 
 
-def write_episode(path: str | Path, episode: Episode) -> None:
+def write_episode(path: str | Path, episode: CollectedEpisode) -> None:
     """Serialise ``episode`` to ``path`` atomically; refuses to overwrite an existing file."""
     meta = {
         "actor_id": episode.actor_id, "seq": episode.seq, "run_id": episode.run_id,
@@ -98,7 +98,7 @@ def write_episode(path: str | Path, episode: Episode) -> None:
     atomic_write_bytes(path, data, overwrite=False)
 
 
-def read_episode(path: str | Path, spec: EpisodeSpec) -> Episode:
+def read_episode(path: str | Path, spec: EpisodeSpec) -> CollectedEpisode:
     """Load and validate one episode file.
 
     The file is opened without following a symlink and without blocking (a FIFO is refused, not
@@ -139,7 +139,7 @@ def read_episode(path: str | Path, spec: EpisodeSpec) -> Episode:
     _check_arrays(arrays, spec, file)
     if meta["run_id"] != spec.run_id:
         _fail(file, "run_id", repr(spec.run_id), repr(meta["run_id"]))
-    return Episode(observations=arrays["observations"], actions=arrays["actions"],
+    return CollectedEpisode(observations=arrays["observations"], actions=arrays["actions"],
                    rewards=arrays["rewards"], terminated=meta["terminated"],
                    truncated=meta["truncated"], actor_id=meta["actor_id"], seq=meta["seq"],
                    run_id=meta["run_id"], world=meta["world"],

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.training.buffer_dir import BufferDir, is_regular, kind_of
-from ros_jackal_ext.training.episode_file import Episode, EpisodeSpec, read_episode
+from ros_jackal_ext.training.episode_file import CollectedEpisode, EpisodeSpec, read_episode
 
 __all__ = ["Ingestor"]
 
@@ -50,9 +50,9 @@ class Ingestor:
                     self.quarantined += 1
         self.buffer.write_ledger(self.ledger)
 
-    def poll(self, max_steps: int | None = None) -> list[Episode]:
+    def poll(self, max_steps: int | None = None) -> list[CollectedEpisode]:
         """All complete new episodes (or enough to exceed ``max_steps`` transitions)."""
-        episodes: list[Episode] = []
+        episodes: list[CollectedEpisode] = []
         steps = 0
         # Round robin over actors (each in seq order), starting one actor later each poll, so
         # that a budget-limited poll never starves an actor while back-pressure keeps it idle.
@@ -91,7 +91,7 @@ class Ingestor:
                 if seq <= high:
                     path.unlink(missing_ok=True)
 
-    def _take(self, actor: int, seq: int, path: Path) -> Episode | None:
+    def _take(self, actor: int, seq: int, path: Path) -> CollectedEpisode | None:
         high = self.ledger.get(actor, -1)
         if seq <= high:  # quarantined rather than deleted: the learner never deletes a pending file
             msg = f"expected a sequence number above {high} (the ledger), got {seq}: consumed"

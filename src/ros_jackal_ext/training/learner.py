@@ -36,9 +36,9 @@ from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.config import to_dict
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.training import checkpoints as ckpt
-from ros_jackal_ext.training.buffer_dir import BufferDir, Policy
+from ros_jackal_ext.training.buffer_dir import BufferDir, PublishedActor
 from ros_jackal_ext.training.config import RunConfig
-from ros_jackal_ext.training.episode_file import Episode, EpisodeSpec
+from ros_jackal_ext.training.episode_file import CollectedEpisode, EpisodeSpec
 from ros_jackal_ext.training.ingest import Ingestor
 from ros_jackal_ext.training.tensorboard import EpisodeStats, TrainLogger
 
@@ -232,7 +232,7 @@ class Learner:
         """
         share = self._share(target)
         delivered = dict.fromkeys(range(self.config.actors.num_actors), 0)
-        held: list[Episode] = []
+        held: list[CollectedEpisode] = []
         last_log = time.monotonic()
         try:
             while missing := [a for a, steps in delivered.items() if steps < share]:
@@ -256,7 +256,7 @@ class Learner:
             for episode in sorted(held, key=lambda e: (e.actor_id, e.seq)):
                 self._add(episode)
 
-    def _add(self, episode: Episode) -> None:
+    def _add(self, episode: CollectedEpisode) -> None:
         self.replay.add_episode(episode.observations, episode.actions, episode.rewards,
                                 episode.terminated, episode.truncated)
         self.env_steps += episode.length
@@ -302,8 +302,8 @@ class Learner:
         meta = {"exploration_noise": self._exploration_noise(), "env_steps": self.env_steps,
                 "sizes": to_dict(self.config.td3.sizes), "run_id": self.run_id,
                 "round_steps": self._share(self._round_steps()) if lockstep else None}
-        self.buffer.publish_policy(Policy(self.policy_version, self.td3.actor_tensors(), meta),
-                                   keep=self.config.training.keep_policies)
+        published = PublishedActor(self.policy_version, self.td3.actor_tensors(), meta)
+        self.buffer.publish_policy(published, keep=self.config.training.keep_policies)
 
     def _save_policy(self) -> None:
         """Write the current actor to ``LOGDIR/policy.safetensors`` (evaluate, the policy node).
