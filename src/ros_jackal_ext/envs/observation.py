@@ -48,7 +48,8 @@ def build_observation(config: EnvConfig, scan: np.ndarray, pose: Pose2D, dx: flo
 
     Args:
         config: the env's config (laser_clip and the action box set the scaling).
-        scan: (720,) ranges in metres; NaN (a ROS driver's "no return") reads as laser_clip.
+        scan: (720,) ranges in metres; NaN and +inf (a ROS driver's "no return") read as
+            laser_clip, -inf as 0.
         pose: the robot's pose, world frame.
         dx: goal x minus robot x, world frame (m).
         dy: goal y minus robot y, world frame (m).
@@ -60,8 +61,10 @@ def build_observation(config: EnvConfig, scan: np.ndarray, pose: Pose2D, dx: flo
     """
     obs = np.empty(OBS_SIZE, dtype=np.float32)
     beams = obs[:NUM_BEAMS]
-    # fmin, not minimum: a NaN range reads as laser_clip.
+    # fmin, not minimum: NaN and +inf (a driver's "no return") read as laser_clip; then -inf
+    # (and any negative range) reads as 0, so no NaN or inf ever reaches the network.
     np.fmin(scan, config.laser_clip, out=beams)
+    np.maximum(beams, 0.0, out=beams)
     beams *= 2.0 / config.laser_clip
     beams -= 1.0
     c, s = math.cos(pose.yaw), math.sin(pose.yaw)

@@ -1,0 +1,469 @@
+"""Sim-to-real imperfections: their parameters, the per-episode draw and the named presets.
+
+The thesis's policies saw a perfect LiDAR, ground-truth odometry and an ideal drive (its section
+4.4). This module describes what a real Jackal adds, as numbers with units:
+
+* :class:`Imperfections` is one episode's drawn values (plain numbers). It is what the simulator
+  applies (:class:`~ros_jackal_ext.sim.imperfections.ImperfectSimulator`) and what travels to a
+  ROS sim node, so both backends apply the same values with the same noise seed.
+* :class:`DomainRandomization` is the config: a range ``[low, high]`` per dotted key
+  (``lidar.noise_std``), drawn uniformly at every reset from the reset's seed. A key not given
+  keeps its perfect value; a single number fixes it.
+* :data:`PRESETS`: ``none``, ``mild``, ``realistic`` (fixed by issue 16 before any training) and
+  ``harsh``, each documented with the source of every number (see :func:`preset_doc`).
+
+Everything here is plain Python: no numba, no ROS, so envs, evaluation, the ROS nodes and the
+config tests all read one definition.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+import typing
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ros_jackal_ext.config import from_dict, spec, to_dict
+from ros_jackal_ext.errors import ConfigError
+
+__all__ = [
+    "PRESETS",
+    "ActuationImperfections",
+    "DomainRandomization",
+    "Imperfections",
+    "LidarImperfections",
+    "OdometryImperfections",
+    "TimingImperfections",
+    "apply_overrides",
+    "parameter_keys",
+    "parse_randomization",
+    "preset_doc",
+]
+
+_DEG = math.pi / 180.0
+
+
+@dataclass(frozen=True)
+class LidarImperfections:
+    """What a real 2D LiDAR adds to the exact ray cast (sim/lidar.py).
+
+    The range noise is Gaussian with sigma ``noise_std + noise_range * r`` on every hit (misses
+    stay at range_max, as the simulator reports them); a spurious return replaces a beam by a
+    range drawn uniformly between range_min and the nearer of the true range and
+    ``spurious_range`` (dust, rain, a hair on the window); a dropout replaces a beam by ``+inf``
+    (what Hokuyo and SICK drivers publish for "no echo"), or NaN for a share ``dropout_nan`` of
+    them (some drivers do); the mount is rotated by ``yaw_offset`` about z (the scan still claims
+    the nominal frame); and a fresh scan arrives only every ``scan_every`` control steps (the
+    policy sees the held one in between).
+    """
+
+    noise_std: float = spec(0.0, doc="range noise sigma, constant part (m)", low=0.0, high=1.0)
+    noise_range: float = spec(0.0, doc="range noise sigma per metre of range (m/m)", low=0.0,
+                              high=1.0)
+    dropout: float = spec(0.0, doc="a beam reads +inf, no echo (probability)", low=0.0,
+                          high=1.0)
+    dropout_nan: float = spec(0.0, doc="a dropped beam reads NaN, not +inf (probability)",
+                              low=0.0, high=1.0)
+    spurious: float = spec(0.0, doc="spurious short return per beam (probability)", low=0.0,
+                           high=1.0)
+    spurious_range: float = spec(1.0, doc="farthest spurious return (m)", low=0.0, low_open=True)
+    yaw_offset: float = spec(0.0, doc="mount yaw error about z (rad)", low=-math.pi / 4,
+                             high=math.pi / 4)
+    scan_every: int = spec(1, doc="a fresh scan every this many steps (control steps)", low=1,
+                           high=100)
+
+
+@dataclass(frozen=True)
+class OdometryImperfections:
+    """Odometry drift: the pose the robot believes in walks away from the true one.
+
+    The odometry integrates each step's true motion (in the body frame) plus Gaussian errors whose
+    variance grows linearly with the distance driven and the angle turned, a random walk whose
+    standard deviation after ``d`` metres is ``drift_xy * sqrt(d / 1 m)`` per axis (so
+    ``drift_xy`` is the error after 1 m) and ``drift_yaw * sqrt(d / 1 m)`` in heading (plus
+    ``drift_turn * sqrt(|turned| / 1 rad)``). A heading error turns every later metre, so the
+    position error of a heading walk grows like ``d**1.5``: with ``drift_yaw`` = 1 degree the
+    lateral error after 10 m is about 0.32 m (3 % of the distance). The policy's goal vector is
+    computed from this pose; reward and success use the true one.
+    """
+
+    drift_xy: float = spec(0.0, doc="position random walk per axis (m per sqrt(m) driven)",
+                           low=0.0, high=1.0)
+    drift_yaw: float = spec(0.0, doc="heading random walk (rad per sqrt(m) driven)", low=0.0,
+                            high=1.0)
+    drift_turn: float = spec(0.0, doc="heading random walk (rad per sqrt(rad) turned)", low=0.0,
+                             high=1.0)
+
+
+@dataclass(frozen=True)
+class ActuationImperfections:
+    """How the real drive departs from the commanded twist.
+
+    A command takes effect ``latency`` control steps after it was sent (the robot keeps the
+    earlier ones meanwhile; zero before the first); the velocity then tracks it as a first-order
+    lag with time constant ``tau`` (on top of the acceleration limits, which are scaled by
+    ``accel_scale``); and skid steering loses a share ``slip`` of the yaw rate.
+    """
+
+    latency: int = spec(0, doc="command delay (control steps)", low=0, high=50)
+    tau: float = spec(0.0, doc="first-order velocity tracking time constant (s)", low=0.0,
+                      high=10.0)
+    accel_scale: float = spec(1.0, doc="factor on both acceleration limits (factor)", low=0.0,
+                              low_open=True, high=10.0)
+    slip: float = spec(0.0, doc="share of the yaw rate lost to wheel slip (fraction)", low=0.0,
+                       high=1.0, high_open=True)
+
+
+@dataclass(frozen=True)
+class TimingImperfections:
+    """Control-period jitter: each period lasts ``dt * (1 + u)``, u uniform in [-jitter, jitter].
+
+    The simulated clock (and the ROS stamps) show the true period; the policy is not told.
+    """
+
+    jitter: float = spec(0.0, doc="relative control-period jitter (fraction)", low=0.0, high=0.9)
+
+
+@dataclass(frozen=True)
+class Imperfections:
+    """One episode's imperfections (drawn values), as the simulator applies them.
+
+    ``seed`` seeds the per-step noise (scan noise, dropout, odometry walk, jitter), so an episode
+    is a pure function of its start, its actions and this value, in-process or over ROS.
+    """
+
+    lidar: LidarImperfections = field(default_factory=LidarImperfections)
+    odometry: OdometryImperfections = field(default_factory=OdometryImperfections)
+    actuation: ActuationImperfections = field(default_factory=ActuationImperfections)
+    timing: TimingImperfections = field(default_factory=TimingImperfections)
+    seed: int = spec(0, doc="seed of the per-step noise", low=0)
+
+    @property
+    def perfect(self) -> bool:
+        """Every parameter has its perfect value (the simulator then behaves as without any)."""
+        return all(getattr(self, s) == type(getattr(self, s))() for s in _SECTIONS)
+
+    @property
+    def odometry_drifts(self) -> bool:
+        """The odometry differs from the ground truth."""
+        return self.odometry != OdometryImperfections()
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain JSON/YAML-friendly mapping (inverse: :meth:`from_dict`)."""
+        out: dict[str, Any] = to_dict(self)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], where: str = "imperfections") -> Imperfections:
+        """Validate a mapping as written by :meth:`to_dict`."""
+        return from_dict(cls, data, where=where)
+
+
+_SECTIONS = ("lidar", "odometry", "actuation", "timing")
+_SECTION_TYPES: dict[str, type] = {"lidar": LidarImperfections,
+                                   "odometry": OdometryImperfections,
+                                   "actuation": ActuationImperfections,
+                                   "timing": TimingImperfections}
+
+
+@dataclass(frozen=True)
+class _Param:
+    key: str
+    kind: type
+    default: float
+    low: float | None
+    high: float | None
+    low_open: bool
+    high_open: bool
+    doc: str
+
+
+def _params() -> dict[str, _Param]:
+    out: dict[str, _Param] = {}
+    for section in _SECTIONS:
+        cls = _SECTION_TYPES[section]
+        hints = typing.get_type_hints(cls)
+        for f in dataclasses.fields(cls):
+            meta = f.metadata
+            out[f"{section}.{f.name}"] = _Param(
+                f"{section}.{f.name}", hints[f.name], float(f.default),  # type: ignore[arg-type]
+                meta["low"], meta["high"],
+                meta["low_open"], meta["high_open"], meta["doc"])
+    return out
+
+
+_PARAMS = _params()
+
+
+def parameter_keys() -> tuple[str, ...]:
+    """Every dotted key, in the fixed order the draw uses (``lidar.noise_std``, ...)."""
+    return tuple(_PARAMS)
+
+
+def parameter_doc(key: str) -> str:
+    """The key's description with its unit, e.g. ``range noise sigma, constant part (m)``."""
+    return _PARAMS[key].doc
+
+
+def parameter_default(key: str) -> float:
+    """The key's perfect value."""
+    return float(_PARAMS[key].default)
+
+
+@dataclass(frozen=True)
+class DomainRandomization:
+    """Per-episode ranges of imperfections: ``(key, low, high)`` for every key that is not perfect.
+
+    Built by :func:`parse_randomization` (a preset name or a dict), never by hand in configs.
+    """
+
+    ranges: tuple[tuple[str, float, float], ...] = ()
+    """Sorted by :func:`parameter_keys` order; keys absent are at their perfect value."""
+    name: str = "none"
+    """The preset it was built from (``custom`` when a dict changed it)."""
+
+    @property
+    def enabled(self) -> bool:
+        """Some parameter is not perfect."""
+        return bool(self.ranges)
+
+    def range_of(self, key: str) -> tuple[float, float]:
+        """``(low, high)`` of a dotted key (its perfect value twice when absent)."""
+        for k, lo, hi in self.ranges:
+            if k == key:
+                return lo, hi
+        default = parameter_default(key)
+        return default, default
+
+    def as_dict(self) -> dict[str, Any]:
+        """Nested ``{section: {key: value or [low, high]}}``: what parse_randomization reads."""
+        out: dict[str, dict[str, Any]] = {}
+        for key, lo, hi in self.ranges:
+            section, name = key.split(".")
+            out.setdefault(section, {})[name] = lo if lo == hi else [lo, hi]
+        return out
+
+    def draw(self, rng: np.random.Generator) -> Imperfections:
+        """One episode's values: every key uniform in its range, then the noise seed.
+
+        One uniform number is drawn per key whether or not its range is a point, in
+        :func:`parameter_keys` order: changing one key's range leaves every other key's draw and
+        the noise seed as they were (common random numbers across a sweep's levels).
+        """
+        lookup = {k: (lo, hi) for k, lo, hi in self.ranges}
+        values: dict[str, dict[str, Any]] = {s: {} for s in _SECTIONS}
+        for key, param in _PARAMS.items():
+            u = float(rng.random())
+            if key not in lookup:
+                continue
+            lo, hi = lookup[key]
+            section, name = key.split(".")
+            if param.kind is int:
+                values[section][name] = int(lo) + min(int(u * (hi - lo + 1)), int(hi - lo))
+            else:
+                values[section][name] = lo + u * (hi - lo)
+        seed = int(rng.integers(0, 2**63 - 1))
+        return Imperfections(**{s: _SECTION_TYPES[s](**values[s]) for s in _SECTIONS},
+                             seed=seed)
+
+
+# -- presets ---------------------------------------------------------------------------------
+
+_RealisticLidar = {"noise_std": 0.01, "noise_range": 0.01, "dropout": 0.02, "spurious": 0.005,
+                   "yaw_offset": [-1.0 * _DEG, 1.0 * _DEG]}
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "none": {},
+    "mild": {
+        "lidar": {"noise_std": 0.005, "noise_range": 0.005, "dropout": 0.01, "spurious": 0.001,
+                  "yaw_offset": [-0.5 * _DEG, 0.5 * _DEG]},
+        "odometry": {"drift_xy": 0.01, "drift_yaw": 0.5 * _DEG},
+        "actuation": {"latency": 0, "tau": 0.05, "accel_scale": [0.9, 1.1], "slip": [0.0, 0.05]},
+        "timing": {"jitter": 0.05},
+    },
+    "realistic": {
+        "lidar": _RealisticLidar,
+        "odometry": {"drift_xy": 0.02, "drift_yaw": 1.0 * _DEG},
+        "actuation": {"latency": [0, 1], "tau": 0.1, "accel_scale": [0.8, 1.2],
+                      "slip": [0.0, 0.1]},
+        "timing": {"jitter": 0.1},
+    },
+    "harsh": {
+        "lidar": {"noise_std": 0.03, "noise_range": 0.02, "dropout": 0.1, "dropout_nan": 0.5,
+                  "spurious": 0.02, "spurious_range": 2.0,
+                  "yaw_offset": [-3.0 * _DEG, 3.0 * _DEG], "scan_every": [1, 2]},
+        "odometry": {"drift_xy": 0.05, "drift_yaw": 3.0 * _DEG, "drift_turn": 2.0 * _DEG},
+        "actuation": {"latency": [0, 2], "tau": [0.1, 0.3], "accel_scale": [0.5, 1.5],
+                      "slip": [0.0, 0.25]},
+        "timing": {"jitter": 0.25},
+    },
+}
+"""The named presets as :func:`parse_randomization` dicts; :data:`PRESET_DOCS` gives the reasons."""
+
+PRESET_DOCS: dict[str, str] = {
+    "none": "No imperfection: the thesis's perfect simulator (the default).",
+    "mild": (
+        "Half of `realistic` everywhere (no latency, 0.05 s lag, +-10 % acceleration, 5 % slip, "
+        "5 % jitter): a well-calibrated robot indoors. Not measured; an interpolation point "
+        "between the perfect simulator and `realistic` for the robustness sweep."),
+    "realistic": (
+        "Fixed by issue 16 before any training; every value is the issue's. Reasons: LiDAR "
+        "noise 0.01 m + 1 % of range: the Hokuyo UST-10LX datasheet gives +-40 mm accuracy "
+        "(1 sigma about 0.01-0.02 m) and SICK's LMS1xx (the Jackal's default front laser) "
+        "+-30 mm systematic / 12 mm statistical error; range-proportional error from SICK TiM "
+        "datasheets (about 1 % of range on dark surfaces). Dropout 2 % (inf): beams on glass, "
+        "black or grazing surfaces give no echo; 0.5 % spurious short returns: dust and edge "
+        "(mixed-pixel) returns. Mount yaw +-1 deg: a bracket fitted by hand without calibration. "
+        "Odometry 2 % of distance and 1 deg per metre: Clearpath's skid-steer wheel odometry "
+        "fused with the IMU (robot_localization) is commonly quoted at a few percent of distance "
+        "driven; modelled as a random walk whose 1 m error is 0.02 m per axis and 1 deg (see "
+        "OdometryImperfections for its growth with distance). Latency 0-1 control steps (0-0.2 "
+        "s): move_base/policy node to motor driver over ROS plus the 50 Hz controller loop. "
+        "Velocity time constant 0.1 s: the Jackal's motor controller tracks a step in a few "
+        "tens of ms to 0.1 s under load. Acceleration limits +-20 %: battery charge and floor "
+        "friction. Yaw-rate slip up to 10 %: skid steering on carpet versus concrete. Period "
+        "jitter +-10 %: a Python node's timer on a loaded onboard computer. No per-radian "
+        "heading walk and no scan-rate reduction: the issue fixes none, and the LMS1xx's 50 Hz "
+        "exceeds the 5 Hz control rate."),
+    "harsh": (
+        "Two to three times `realistic` (5x the dropout, half of it NaN, a scan every 1-2 "
+        "steps, 0-2 steps of latency, 0.1-0.3 s lag, +-50 % acceleration, up to 25 % slip, "
+        "25 % jitter, 2 deg per sqrt(rad) turned): a stress level past what a maintained robot "
+        "shows, to find where a policy breaks. Not measured; chosen as a multiple of the "
+        "realistic values."),
+}
+
+
+def preset_doc(name: str) -> str:
+    """The reason/source of every number of preset ``name``."""
+    return PRESET_DOCS[name]
+
+
+# -- parsing ---------------------------------------------------------------------------------
+
+def parse_randomization(value: str | Mapping[str, Any] | DomainRandomization | None,
+                        where: str = "domain_randomization") -> DomainRandomization:
+    """A preset name, a dict or None -> validated :class:`DomainRandomization`.
+
+    A dict may name a ``preset`` to start from, then override any key, nested
+    (``{"lidar": {"dropout": 0.05}}``) or dotted (``{"lidar.dropout": 0.05}``); each value is a
+    number (fixed) or ``[low, high]`` (drawn uniformly per episode).
+
+    Raises:
+        ConfigError: an unknown preset (listing the valid ones) or key (with the nearest valid
+            one), a value of the wrong type or out of range, a range with low > high, or a
+            non-integer count (latency, scan_every), each naming the dotted key.
+    """
+    if value is None:
+        return DomainRandomization()
+    if isinstance(value, DomainRandomization):
+        return value
+    if isinstance(value, str):
+        return _from_preset(value, where, where)
+    if not isinstance(value, Mapping):
+        msg = f"expected a preset name ({', '.join(PRESETS)}) or a mapping, got {value!r}"
+        raise ConfigError(msg, where=where)
+    base = DomainRandomization()
+    flat = _flatten(value, where)
+    if "preset" in flat:
+        name = flat.pop("preset")
+        base = _from_preset(name, where, "preset")
+    if not flat:
+        return base
+    return apply_overrides(base, flat, where)
+
+
+def apply_overrides(base: DomainRandomization, overrides: Mapping[str, Any],
+                    where: str = "domain_randomization") -> DomainRandomization:
+    """``base`` with dotted keys set to a number (fixed) or ``[low, high]``.
+
+    Raises:
+        ConfigError: as :func:`parse_randomization`.
+    """
+    ranges = {k: (lo, hi) for k, lo, hi in base.ranges}
+    for key, raw in overrides.items():
+        param = _PARAMS.get(key)
+        if param is None:
+            close = difflib.get_close_matches(key, list(_PARAMS), n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            msg = f"unknown imperfection{hint}; valid keys: {', '.join(_PARAMS)}"
+            raise ConfigError(msg, where=where, field=key)
+        lo, hi = _bounds(param, raw, where)
+        if lo == hi == param.default:
+            ranges.pop(key, None)
+        else:
+            ranges[key] = (lo, hi)
+    ordered = tuple((k, *ranges[k]) for k in _PARAMS if k in ranges)
+    return DomainRandomization(ordered, "custom" if ordered != base.ranges else base.name)
+
+
+def _from_preset(name: Any, where: str, field_name: str) -> DomainRandomization:
+    if not isinstance(name, str) or name not in PRESETS:
+        msg = f"expected a preset, one of {', '.join(PRESETS)}, got {name!r}"
+        raise ConfigError(msg, where=where, field=None if field_name == where else field_name)
+    built = apply_overrides(DomainRandomization(), _flatten(PRESETS[name], f"preset {name}"),
+                            where=f"preset {name}")
+    return DomainRandomization(built.ranges, name)
+
+
+def _flatten(value: Mapping[str, Any], where: str) -> dict[str, Any]:
+    flat: dict[str, Any] = {}
+    for key, item in value.items():
+        key = str(key)
+        if key in _SECTIONS and isinstance(item, Mapping):
+            for sub, leaf in item.items():
+                flat[f"{key}.{sub}"] = leaf
+        elif key in _SECTIONS:
+            msg = f"expected a mapping of {key} imperfections, got {item!r}"
+            raise ConfigError(msg, where=where, field=key)
+        else:
+            flat[key] = item
+    return flat
+
+
+def _bounds(param: _Param, raw: Any, where: str) -> tuple[float, float]:
+    values = list(raw) if isinstance(raw, list | tuple) else [raw]
+    if len(values) not in (1, 2):
+        msg = f"expected a number or [low, high], got {raw!r}"
+        raise ConfigError(msg, where=where, field=param.key)
+    checked = [_check(param, v, raw, where) for v in values]
+    lo, hi = checked[0], checked[-1]
+    if hi < lo:
+        msg = f"expected [low, high] with low <= high, got {raw!r}"
+        raise ConfigError(msg, where=where, field=param.key)
+    return lo, hi
+
+
+def _check(param: _Param, value: Any, raw: Any, where: str) -> float:
+    unit = _unit(param.doc)
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        kind = "a whole number" if param.kind is int else "a finite number"
+        msg = f"expected {kind} {unit} or [low, high], got {raw!r}".replace("  ", " ")
+        raise ConfigError(msg, where=where, field=param.key)
+    if param.kind is int and not float(value).is_integer():
+        msg = f"expected a whole number of {unit.strip('()')}, got {raw!r}"
+        raise ConfigError(msg, where=where, field=param.key)
+    lo, hi = param.low, param.high
+    too_low = lo is not None and (value <= lo if param.low_open else value < lo)
+    too_high = hi is not None and (value >= hi if param.high_open else value > hi)
+    if too_low or too_high:
+        left, right = "(" if param.low_open else "[", ")" if param.high_open else "]"
+        span = f"{left}{'-inf' if lo is None else f'{lo:g}'}, {'inf' if hi is None else f'{hi:g}'}"
+        msg = f"expected a value in {span}{right} {unit}, got {raw!r}".rstrip()
+        raise ConfigError(msg, where=where, field=param.key)
+    return float(value)
+
+
+def _unit(doc: str) -> str:
+    """The trailing parenthesised unit of a parameter's doc, ``(m per sqrt(m) driven)``."""
+    depth = 0
+    for i in range(len(doc) - 1, -1, -1):
+        depth += {")": 1, "(": -1}.get(doc[i], 0)
+        if depth == 0:
+            return doc[i:] if i < len(doc) - 1 else ""
+    return ""
