@@ -22,9 +22,11 @@ import numpy as np
 
 from ros_jackal_ext.errors import ConfigError, SimulatorError
 from ros_jackal_ext.paths import resolve_world
+from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
+from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import load_world
 from ros_jackal_ext.sim.simulator import Simulator
 
@@ -52,6 +54,10 @@ class Transition(NamedTuple):
     """Contact events since the last reset."""
     time: float
     """Simulated seconds since the last reset."""
+    dynamic_collision: bool = False
+    """The latest contact event since the reset was with a moving obstacle (sim/dynamic.py)."""
+    dynamic_collision_count: int = 0
+    """Contact events with moving obstacles since the reset (part of ``collision_count``)."""
 
 
 @runtime_checkable
@@ -62,8 +68,12 @@ class Backend(Protocol):
         """Make ``world`` (a name in worlds/ or a path) current; a no-op if it already is."""
         ...
 
-    def reset(self, start: Pose2D) -> Transition:
-        """Teleport to ``start`` with zero twist and return the first scan."""
+    def reset(self, start: Pose2D, scenario: Scenario | None = None) -> Transition:
+        """Teleport to ``start`` with zero twist and return the first scan.
+
+        ``scenario`` is what the episode drew beyond its start (sim/scenario.py); None is the
+        empty scenario (the static episode).
+        """
         ...
 
     def step(self, v: float, w: float, dt: float) -> Transition:
@@ -115,9 +125,13 @@ class SimBackend:
         self._sim = sim
         return sim.world
 
-    def reset(self, start: Pose2D) -> Transition:
-        """Teleport to ``start``, reseed the LiDAR noise from it and restart the episode clock."""
+    def reset(self, start: Pose2D, scenario: Scenario | None = None) -> Transition:
+        """Teleport to ``start``, reseed the LiDAR noise from it and restart the episode clock.
+
+        The scenario's dynamic obstacles replace the previous episode's (none: static again).
+        """
         sim = self.simulator
+        sim.set_dynamic_obstacles(() if scenario is None else scenario.dynamic_obstacles)
         sim.set_pose(start)
         if self._lidar.noise_std > 0.0:
             sim.seed(_noise_seed(self._seed, start))
@@ -130,7 +144,12 @@ class SimBackend:
         info = sim.step(v, w, dt)
         self._elapsed += dt
         return Transition(sim.scan(), sim.pose, info.collided, sim.collision_count,
-                          self._elapsed)
+                          self._elapsed, dynamic_collision=sim.last_contact_dynamic,
+                          dynamic_collision_count=sim.dynamic_collision_count)
+
+    def dynamic_states(self) -> list[ObstacleState]:
+        """The current world's dynamic obstacles now (for ``render``); [] before a world."""
+        return [] if self._sim is None else self._sim.dynamic_states()
 
     def close(self) -> None:
         """Drop every simulator; nothing else is held in-process."""

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ros_jackal_ext.config import from_dict, spec
+from ros_jackal_ext.envs.dynamic_obstacles import DynamicObstaclesSpec, parse_dynamic_obstacles
 from ros_jackal_ext.errors import ConfigError
 
 __all__ = ["EnvConfig", "env_config"]
@@ -60,8 +61,14 @@ class EnvConfig:
     """Half the Jackal's 0.43 m width: the inscribed disk of the footprint (see envs/tasks.py)."""
     task_max_tries: int = spec(100_000, doc="randomized task: candidate pairs before giving up",
                                low=1)
+    dynamic_obstacles: int | dict[str, Any] | None = spec(  # noqa: RUF009 (a field)
+        None, doc="moving obstacles drawn at every reset: a count or a dict with keys count, "
+        "radius, speed, motion, appear_rate, disappear_rate (envs/dynamic_obstacles.py)")
+    """None (and 0) keep the static env. Each number is a value or ``[lo, hi]``; see
+    :func:`~ros_jackal_ext.envs.dynamic_obstacles.parse_dynamic_obstacles` for the defaults."""
 
     def __post_init__(self) -> None:
+        parse_dynamic_obstacles(self.dynamic_obstacles)  # errors name the key
         for low, high, equal_ok in (("min_v", "max_v", False), ("min_w", "max_w", False),
                                     ("task_min_distance", "task_max_distance", True)):
             lo, hi = getattr(self, low), getattr(self, high)
@@ -69,6 +76,11 @@ class EnvConfig:
                 relation = ">=" if equal_ok else ">"
                 msg = f"expected a value {relation} {low} ({lo:g}), got {hi!r}"
                 raise ConfigError(msg, where="EnvConfig", field=high)
+
+    @property
+    def dynamic(self) -> DynamicObstaclesSpec | None:
+        """``dynamic_obstacles``, validated (None: no moving obstacles)."""
+        return parse_dynamic_obstacles(self.dynamic_obstacles)
 
     @property
     def world_list(self) -> tuple[str, ...]:

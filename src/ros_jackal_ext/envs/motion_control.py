@@ -10,17 +10,22 @@ import gymnasium as gym
 import numpy as np
 
 from ros_jackal_ext.envs.backends import Backend, Transition, make_backend
+from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
 from ros_jackal_ext.envs.env_config import EnvConfig, env_config
 from ros_jackal_ext.envs.observation import build_observation, observation_space
 from ros_jackal_ext.envs.reward import Reward
 from ros_jackal_ext.envs.tasks import RandomTask, fixed_task
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.paths import worlds_dir
+from ros_jackal_ext.sim.dynamic import DynamicObstacle
 from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.scenario import Scenario
 
 __all__ = ["MotionControlContinuousLaser"]
 
-_RESET_OPTIONS = ("world", "start", "goal")
+_RESET_OPTIONS = ("world", "start", "goal", "dynamic_obstacles", "dynamic_seed")
+_DYNAMIC_STREAM = 15
+"""Tags the dynamic obstacles' generator's seed ([seed, 15]) apart from the task's."""
 
 
 class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
@@ -106,6 +111,9 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         self._steps = 0
         self._distance = self._traveled = 0.0
         self._trajectory: list[tuple[float, float]] = []
+        self.scenario = Scenario()
+        """This episode's scenario, as handed to the backend (empty: nothing drawn)."""
+        self._dyn_rng: np.random.Generator | None = None
 
     # -- gymnasium API -------------------------------------------------------------------------
 
@@ -129,7 +137,11 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
             self._start = Pose2D(*(float(v) for v in options["start"]))
         if "goal" in options:
             self._goal = Pose2D(*(float(v) for v in options["goal"]))
-        transition = self.backend.reset(self._start)
+        scenario = Scenario(dynamic_obstacles=self._draw_dynamic(seed, options))
+        self.scenario = scenario
+        # An empty scenario is not passed: a Backend written before scenarios keeps working.
+        transition = (self.backend.reset(self._start) if scenario.empty
+                      else self.backend.reset(self._start, scenario))
         pose = transition.pose
         self._last, self._pose = transition, pose
         self._steps = 0
@@ -177,9 +189,11 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         lidar = LidarConfig()
         scan = ScanView(self._last.scan, lidar.angle_min, lidar.angle_increment,
                         self.config.laser_clip, (lidar.mount_x, lidar.mount_y))
+        states = getattr(self.backend, "dynamic_states", None)  # a backend may not know them
         return render_rgb(self._world, self._last.pose, scan=scan,
                           goal=(self._goal.x, self._goal.y),
-                          trajectory=np.asarray(self._trajectory))
+                          trajectory=np.asarray(self._trajectory),
+                          dynamic=states() if states is not None else None)
 
     def close(self) -> None:
         """Close the backend if this env made it; a caller-supplied one stays the caller's."""
@@ -187,6 +201,30 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
             self.backend.close()
 
     # -- internals -----------------------------------------------------------------------------
+
+    def _draw_dynamic(self, seed: int | None, options: dict[str, Any]
+                      ) -> tuple[DynamicObstacle, ...]:
+        """This episode's dynamic obstacles (envs/dynamic_obstacles.py); none without the kwarg.
+
+        ``options["dynamic_obstacles"]`` overrides the config's (an evaluation path's);
+        ``options["dynamic_seed"]`` pins the draw (a seeded test task), else the reset's seed
+        does. Their own generator keeps ``self.np_random``'s task draws as they were.
+        """
+        where = "MotionControlContinuousLaser.reset"
+        spec = (parse_dynamic_obstacles(options["dynamic_obstacles"], where)
+                if "dynamic_obstacles" in options else self.config.dynamic)
+        if spec is None or self._world is None:
+            return ()
+        if "dynamic_seed" in options:
+            self._dyn_rng = np.random.default_rng(options["dynamic_seed"])
+        elif seed is not None:
+            self._dyn_rng = np.random.default_rng([seed, _DYNAMIC_STREAM])
+        elif self._dyn_rng is None:
+            self._dyn_rng = np.random.default_rng(int(self.np_random.integers(2**63 - 1)))
+        cfg = self.config
+        return draw_obstacles(spec, self._world, self._start, self._goal, self._dyn_rng,
+                              keep_out=cfg.task_clearance,
+                              horizon=cfg.max_step * cfg.time_step + 1.0, where=where)
 
     def _task(self, name: str, world: World) -> tuple[Pose2D, Pose2D]:
         cfg = self.config
@@ -202,7 +240,7 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
 
     def _info(self, transition: Transition, dx: float, dy: float, success: bool
               ) -> dict[str, Any]:
-        return {
+        info: dict[str, Any] = {
             "collision": transition.collision_count,
             "collided": transition.collided,
             "time": transition.time,
@@ -214,6 +252,11 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
             "goal": self._goal,
             "pose": transition.pose,
         }
+        if self.scenario.dynamic_obstacles or (self._world is not None and self._world.actors):
+            # With moving obstacles only: a static episode's info is what it always was.
+            info["dynamic_collision"] = transition.dynamic_collision
+            info["dynamic_collision_count"] = transition.dynamic_collision_count
+        return info
 
     def _world_label(self, name: str) -> str:
         """ros_jackal's ``info['world']``: the file name, relative to worlds/ when inside it."""

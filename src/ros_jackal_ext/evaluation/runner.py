@@ -31,7 +31,9 @@ from ros_jackal_ext.evaluation.metrics import RunRecord, RunSamples, measure
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.evaluation.planner import GlobalPlanner, PlannerConfig
 from ros_jackal_ext.evaluation.score import ScoreConfig
+from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.scenario import Scenario
 
 if TYPE_CHECKING:  # rosbags loads only when bags are recorded
     from ros_jackal_ext.bags.recorder import BagRecorder
@@ -49,15 +51,19 @@ class Tap:
         self.inner = inner
         self.last: Transition | None = None
         self.command = (0.0, 0.0)
+        self.scenario: Scenario | None = None
+        """The last reset's scenario (its dynamic obstacles, for the bag and the figures)."""
 
     def load_world(self, world: str) -> World:
         """Forward to the inner backend."""
         return self.inner.load_world(world)
 
-    def reset(self, start: Pose2D) -> Transition:
+    def reset(self, start: Pose2D, scenario: Scenario | None = None) -> Transition:
         """Forward, remembering the first transition and a zero command."""
         self.command = (0.0, 0.0)
-        self.last = self.inner.reset(start)
+        self.scenario = scenario
+        self.last = (self.inner.reset(start) if scenario is None
+                     else self.inner.reset(start, scenario))
         return self.last
 
     def step(self, v: float, w: float, dt: float) -> Transition:
@@ -65,6 +71,11 @@ class Tap:
         self.command = (v, w)
         self.last = self.inner.step(v, w, dt)
         return self.last
+
+    def dynamic_states(self) -> list[ObstacleState]:
+        """The inner backend's dynamic obstacles now ([] if it does not report them)."""
+        states = getattr(self.inner, "dynamic_states", None)
+        return [] if states is None else list(states())
 
     def close(self) -> None:
         """Close the inner backend."""

@@ -49,6 +49,7 @@ from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import msgs
 from ros_jackal_ext.ros.launcher import SimLaunch, master_up, serves_sim
 from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import load_world
 
 __all__ = ["RosBackend", "RosOptions"]
@@ -216,10 +217,17 @@ class RosBackend:
                 raise SimulatorError(msg, where=str(path), field="load_world")
         return self._worlds[path]
 
-    def reset(self, start: Pose2D) -> Transition:
-        """Pause, teleport with /gazebo/set_model_state and wait for the teleport's state."""
+    def reset(self, start: Pose2D, scenario: Scenario | None = None) -> Transition:
+        """Pause, teleport with /gazebo/set_model_state and wait for the teleport's state.
+
+        The scenario goes first, as JSON in the sim node's ``~scenario`` parameter ("" for
+        none), which the node applies when the robot is teleported (Gazebo ignores it).
+        """
         self._require_connected()
         self._call(self._pause, "pause_physics")
+        node = self.options.node.rstrip("/")
+        text = "" if scenario is None or scenario.empty else scenario.to_json()
+        self._master(f"{node}/scenario", rospy.set_param, f"{node}/scenario", text)
         mark = self._latest.mark()
         state = msgs.ModelState(self.options.model_name, conv.pose_msg(start), Twist(), "world")
         answer = self._call(self._set_state, "set_model_state", state)

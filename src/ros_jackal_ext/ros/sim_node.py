@@ -63,6 +63,7 @@ from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import msgs
 from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.simulator import Simulator
 
 __all__ = ["SimNode", "SimNodeConfig", "main"]
@@ -98,6 +99,7 @@ def read_params() -> SimNodeConfig:
     """The node's ``~params`` as a validated :class:`SimNodeConfig` (unknown keys are errors)."""
     raw = rospy.get_param("~", {})
     raw.pop("world_path", None)  # written by the node itself
+    raw.pop("scenario", None)  # the ROS backend's per-episode draws, read at each teleport
     if "world_name" in raw:  # jackal_gazebo's argument name
         raw.setdefault("world", raw.pop("world_name"))
     return from_dict(SimNodeConfig, raw, where=f"{rospy.get_name()} ~params")
@@ -265,13 +267,24 @@ class SimNode:
     def _on_set_model_state(self, req: msgs.SetModelStateRequest) -> object:
         state = req.model_state
         response = msgs.SetModelState._response_class
-        if state.model_name != MODEL_NAME:
+        moving = state.model_name in {o.name for o in self._sim.dynamic_obstacles}
+        if state.model_name != MODEL_NAME and not moving:
             return response(False, f"SetModelState: model [{state.model_name}] does not exist")
         if state.reference_frame not in ("", "world", "map", ros_names.ODOM_FRAME):
             return response(False, f"SetModelState: expected reference_frame world, got "
                             f"[{state.reference_frame}]")
         try:
+            if moving:  # a dynamic obstacle: moved, its motion goes on from there
+                with self._cv:
+                    self._sim.move_dynamic_obstacle(state.model_name,
+                                                    conv.pose2d_from_msg(state.pose))
+                    self._publish_state(collided=self._sim.in_contact)
+                return response(True, "SetModelState: set model state done")
+            # The episode's scenario (sim/scenario.py) as the ROS backend set it just before.
+            scenario = Scenario.from_json(str(rospy.get_param("~scenario", "")),
+                                          where=f"{rospy.get_name()}/scenario")
             with self._cv:
+                self._sim.set_dynamic_obstacles(scenario.dynamic_obstacles)
                 self._teleport(conv.pose2d_from_msg(state.pose))
         except RosJackalExtError as err:
             return response(False, str(err))

@@ -11,7 +11,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
+
+if TYPE_CHECKING:  # dynamic.py imports this module; the field only needs the type
+    from ros_jackal_ext.sim.dynamic import DynamicObstacle
 
 __all__ = ["Bounds", "Box", "Cylinder", "Pose2D", "Shape", "World", "wrap_angle"]
 
@@ -115,6 +118,8 @@ class World:
     cylinders: tuple[Cylinder, ...] = ()
     bounds: Bounds | None = None
     source: Path | None = field(default=None, compare=False)
+    actors: tuple[DynamicObstacle, ...] = ()
+    """Moving obstacles of the file (SDF ``<actor>``, sim/dynamic.py); not in the bounds."""
 
     def __post_init__(self) -> None:
         if self.bounds is None:

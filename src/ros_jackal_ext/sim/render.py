@@ -25,6 +25,7 @@ from matplotlib.patches import Circle, Polygon
 from skimage.draw import disk, line, polygon
 
 from ros_jackal_ext.atomic import atomic_savefig
+from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Bounds, Pose2D, World
 
 if TYPE_CHECKING:  # lidar pulls in numba; drawing does not need it
@@ -111,13 +112,19 @@ def render_world(world: World, path: str | Path | None = None, *, pose: Pose2D |
                  trajectory: Sequence[tuple[float, float]] | np.ndarray | None = None,
                  goal: tuple[float, float] | None = None,
                  start: tuple[float, float] | None = None, title: str | None = None,
-                 ax: Axes | None = None) -> Figure:
-    """Draw a world with optional robot, scan, trajectory, start and goal; save it if ``path``."""
+                 ax: Axes | None = None, dynamic: Sequence[ObstacleState] | None = None,
+                 tracks: dict[str, np.ndarray] | None = None) -> Figure:
+    """Draw a world with optional robot, scan, trajectory, start and goal; save it if ``path``.
+
+    ``dynamic``: moving obstacles now (present ones filled, velocity over 1 s as an arrow);
+    ``tracks``: name -> (N, 2) positions of each moving obstacle over time (dotted lines).
+    """
     if ax is None:
         fig, ax = plt.subplots(figsize=(6, 6), dpi=120)
     else:
         fig = ax.figure  # type: ignore[assignment]
     draw_world(ax, world)
+    draw_dynamic(ax, dynamic or (), tracks or {})
     if trajectory is not None and len(trajectory):
         xy = np.asarray(trajectory, dtype=float)
         ax.plot(xy[:, 0], xy[:, 1], color="tab:green", linewidth=1.2, label="trajectory")
@@ -144,6 +151,39 @@ def render_world(world: World, path: str | Path | None = None, *, pose: Pose2D |
     if path is not None:
         atomic_savefig(fig, path, bbox_inches="tight")
     return fig
+
+
+DYNAMIC_RGB = (150, 60, 200)
+"""Fill of a moving obstacle in frames and figures."""
+
+
+def obstacle_outline(ob: ObstacleState, points: int = 24) -> np.ndarray:
+    """The cross-section of a dynamic obstacle as a polygon (points, 2)."""
+    if ob.shape == "box":
+        c, s = math.cos(ob.yaw), math.sin(ob.yaw)
+        hx, hy = 0.5 * ob.size_x, 0.5 * ob.size_y
+        return np.array([(ob.x + c * px - s * py, ob.y + s * px + c * py)
+                         for px, py in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))])
+    a = np.linspace(0.0, 2.0 * math.pi, points, endpoint=False)
+    return np.stack([ob.x + ob.radius * np.cos(a), ob.y + ob.radius * np.sin(a)], axis=1)
+
+
+def draw_dynamic(ax: Axes, dynamic: Sequence[ObstacleState],
+                 tracks: dict[str, np.ndarray]) -> None:
+    """Moving obstacles on matplotlib axes: tracks dotted, present ones with velocity arrows."""
+    color = tuple(v / 255 for v in DYNAMIC_RGB)
+    for k, xy in enumerate(tracks.values()):
+        xy = np.asarray(xy, dtype=float)
+        if len(xy):
+            ax.plot(xy[:, 0], xy[:, 1], linestyle=":", linewidth=1.0, color=color,
+                    label="obstacle tracks" if k == 0 else None)
+            ax.plot(*xy[0], marker=".", color=color, markersize=4)
+    for ob in dynamic:
+        ax.add_patch(Polygon(obstacle_outline(ob), closed=True, facecolor=color,
+                             alpha=1.0 if ob.present else 0.25, edgecolor="k", linewidth=0.5))
+        if ob.present and math.hypot(ob.vx, ob.vy) > 1e-6:
+            ax.arrow(ob.x, ob.y, ob.vx, ob.vy, width=0.03, color="indigo",
+                     length_includes_head=True)
 
 
 class FrameRenderer:
@@ -184,10 +224,20 @@ class FrameRenderer:
     def frame(self, pose: Pose2D | None = None, *, scan: ScanView | None = None,
               goal: tuple[float, float] | None = None,
               trajectory: np.ndarray | None = None,
-              footprint: tuple[float, float] | None = None) -> np.ndarray:
+              footprint: tuple[float, float] | None = None,
+              dynamic: Sequence[ObstacleState] | None = None) -> np.ndarray:
         """One uint8 (H, W, 3) frame."""
         img = self.background.copy()
         shape = img.shape[:2]
+        for ob in dynamic or ():
+            if not ob.present:
+                continue
+            r, c = self.to_pixels(obstacle_outline(ob))
+            rr, cc = polygon(r, c, shape=shape)
+            img[rr, cc] = DYNAMIC_RGB
+            tip = np.array([[ob.x, ob.y], [ob.x + ob.vx, ob.y + ob.vy]])
+            (r0, r1), (c0, c1) = self.to_pixels(tip)
+            self._line(img, r0, c0, r1, c1, (60, 0, 90))
         if trajectory is not None and len(trajectory) > 1:
             r, c = self.to_pixels(np.asarray(trajectory, dtype=float))
             for i in range(len(r) - 1):
@@ -227,9 +277,15 @@ def _renderer(world: World, size: tuple[int, int]) -> FrameRenderer:
 
 def render_rgb(world: World, pose: Pose2D | None = None, *, scan: ScanView | None = None,
                goal: tuple[float, float] | None = None, trajectory: np.ndarray | None = None,
-               size: tuple[int, int] = (480, 480)) -> np.ndarray:
-    """A uint8 (H, W, 3) frame; the world's background is cached across calls."""
-    return _renderer(world, size).frame(pose, scan=scan, goal=goal, trajectory=trajectory)
+               size: tuple[int, int] = (480, 480),
+               dynamic: Sequence[ObstacleState] | None = None) -> np.ndarray:
+    """A uint8 (H, W, 3) frame; the world's background is cached across calls.
+
+    ``dynamic``: moving obstacles (present ones drawn in purple, with their velocity over 1 s as
+    an arrow).
+    """
+    return _renderer(world, size).frame(pose, scan=scan, goal=goal, trajectory=trajectory,
+                                        dynamic=dynamic)
 
 
 def render_sheet(worlds: Sequence[World], path: str | Path | None = None, *, columns: int = 4,

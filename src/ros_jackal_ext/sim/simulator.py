@@ -18,6 +18,7 @@ pressed against a wall is one event. A teleport does not count as an event.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import NamedTuple
 
@@ -31,6 +32,7 @@ from ros_jackal_ext.sim.collision import (
     min_separation,
     near_obstacles,
 )
+from ros_jackal_ext.sim.dynamic import DynamicField, DynamicObstacle, ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World, wrap_angle
 from ros_jackal_ext.sim.kinematics import JackalConfig, arc, limit_command, num_substeps, ramp
 from ros_jackal_ext.sim.lidar import LidarConfig, cast, sensor_pose
@@ -78,6 +80,9 @@ class Simulator:
         self._ranges = np.empty(self.lidar.num_beams, dtype=np.float64)
         self._time = 0.0
         self._collision_count = 0
+        self._dynamic: DynamicField | None = None  # moving obstacles (sim/dynamic.py), if any
+        self._dynamic_extra: tuple[DynamicObstacle, ...] = ()
+        self._build_dynamic()
         self.set_pose(Pose2D(0.0, 0.0, 0.0))
 
     @classmethod
@@ -125,6 +130,13 @@ class Simulator:
 
     def separation(self) -> float:
         """Signed distance from the footprint to the nearest obstacle (m; < 0 is overlap)."""
+        static = self._static_separation()
+        if self._dynamic is None:
+            return static
+        return min(static, self._dynamic.separation(self._state[0], self._state[1],
+                                                    self._state[2], self._params))
+
+    def _static_separation(self) -> float:
         n_boxes, n_cyls = near_obstacles(self._state[0], self._state[1], math.inf,
                                          self.compiled_world.boxes, self.compiled_world.box_radii,
                                          self.compiled_world.cylinders, self._box_ids,
@@ -142,6 +154,8 @@ class Simulator:
             msg = f"expected finite x, y, yaw, got {pose!r}"
             raise SimulatorError(msg, where="Simulator.set_pose", field="pose")
         self._state[:] = (x, y, wrap_angle(yaw), 0.0, 0.0, 0.0)
+        if self._dynamic is not None:  # a teleport is an episode start: obstacles at time 0
+            self._dynamic.reset(self._state, self._params)
         self._state[5] = float(self.separation() <= self.robot.contact_skin)
         self._collision_count = 0
 
@@ -155,6 +169,12 @@ class Simulator:
             raise SimulatorError(msg, where="Simulator.step", field="dt")
         v_target, w_target = limit_command(float(v_cmd), float(w_cmd), self.robot)
         n_sub = num_substeps(dt, self.robot.substep)
+        if self._dynamic is not None:
+            collided, new_contacts = self._dynamic.advance(self._state, v_target, w_target,
+                                                           n_sub, dt / n_sub, self._params)
+            self._time += dt
+            self._collision_count += new_contacts
+            return StepInfo(collided, new_contacts)
         collided, new_contacts = advance(self._state, v_target, w_target, n_sub, dt / n_sub,
                                          self._params, self.compiled_world.boxes,
                                          self.compiled_world.box_radii,
@@ -168,15 +188,66 @@ class Simulator:
         """The LiDAR ranges now: float32 (num_beams,), metres, misses read range_max."""
         lidar = self.lidar
         sensor = sensor_pose(self.pose, lidar)
+        shapes = self._dynamic if self._dynamic is not None else self.compiled_world
         cast(sensor.x, sensor.y, sensor.yaw, lidar.angle_min, lidar.angle_increment,
-             lidar.range_min, lidar.range_max, self.compiled_world.boxes,
-             self.compiled_world.cylinders, self._beam_cos, self._beam_sin, self._ranges)
+             lidar.range_min, lidar.range_max, shapes.boxes, shapes.cylinders,
+             self._beam_cos, self._beam_sin, self._ranges)
         if lidar.noise_std > 0.0:
             hits = self._ranges < lidar.range_max  # misses stay exactly range_max
             noisy = self._ranges + self._rng.normal(0.0, lidar.noise_std, self._ranges.shape)
             np.clip(noisy, lidar.range_min, lidar.range_max, out=noisy)
             return np.where(hits, noisy, self._ranges).astype(np.float32)
         return self._ranges.astype(np.float32)
+
+    # -- dynamic obstacles (sim/dynamic.py) -----------------------------------------------------
+
+    def _build_dynamic(self) -> None:
+        obstacles = (*self.world.actors, *self._dynamic_extra)
+        bounds = self.world.bounds or self.world.obstacle_bounds()
+        self._dynamic = (DynamicField(self.compiled_world, obstacles, bounds) if obstacles
+                         else None)
+
+    def set_dynamic_obstacles(self, obstacles: Sequence[DynamicObstacle]) -> None:
+        """Replace the episode's own moving obstacles (the world's ``<actor>``s stay).
+
+        They start at time 0 now and at every ``set_pose``; an empty sequence leaves only the
+        world's actors (none: the static simulator, bit for bit).
+        """
+        extra = tuple(obstacles)
+        if extra == self._dynamic_extra and (self._dynamic is not None or not extra):
+            if self._dynamic is not None:
+                self._dynamic.reset(self._state, self._params)
+            return
+        self._dynamic_extra = extra
+        self._build_dynamic()
+        if self._dynamic is not None:
+            self._dynamic.reset(self._state, self._params)
+
+    @property
+    def dynamic_obstacles(self) -> tuple[DynamicObstacle, ...]:
+        """The world's actors, then the episode's own moving obstacles."""
+        return () if self._dynamic is None else self._dynamic.obstacles
+
+    def dynamic_states(self) -> list[ObstacleState]:
+        """Pose, velocity and presence of every dynamic obstacle now."""
+        return [] if self._dynamic is None else self._dynamic.states()
+
+    @property
+    def last_contact_dynamic(self) -> bool:
+        """The latest contact event (since set_pose) was with a moving obstacle."""
+        return self._dynamic is not None and self._dynamic.last_contact_dynamic
+
+    @property
+    def dynamic_collision_count(self) -> int:
+        """Contact events with moving obstacles since the last set_pose (in collision_count)."""
+        return 0 if self._dynamic is None else self._dynamic.dynamic_contacts
+
+    def move_dynamic_obstacle(self, name: str, pose: Pose2D) -> None:
+        """Teleport one dynamic obstacle (it never lands on the robot: see sim/dynamic.py)."""
+        if self._dynamic is None:
+            msg = f"expected a dynamic obstacle name, got {name!r} (there are none)"
+            raise SimulatorError(msg, where="Simulator.move_dynamic_obstacle", field="name")
+        self._dynamic.move(name, pose, self._state, self._params)
 
 
 @njit(cache=True)

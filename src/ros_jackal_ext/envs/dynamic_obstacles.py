@@ -1,0 +1,301 @@
+"""The env's ``dynamic_obstacles`` keyword: what it accepts, and the per-episode draw.
+
+``dynamic_obstacles=8`` draws 8 obstacles with the defaults of :class:`DynamicObstaclesSpec`
+(cylinders of radius 0.2-0.4 m at 0.2-1.0 m/s, ``bounce``, always present). A mapping sets any
+of exactly the keys ``count``, ``radius`` (m), ``speed`` (m/s), ``motion``, ``appear_rate`` and
+``disappear_rate`` (1/s); each number is a value or a ``[lo, hi]`` range drawn uniformly per
+obstacle (``count`` per episode, integers). ``motion`` is one of ``waypoints``, ``bounce``,
+``random_walk``, or a list of them drawn per obstacle. None (the default) and 0 are the static
+env, exactly as before.
+
+The draw (:func:`draw_obstacles`) uses its own generator, seeded from the reset's seed, so the
+start/goal draws of a run without dynamic obstacles are untouched. Each obstacle starts in free
+space: its circle clear of every static shape by :data:`SPAWN_GAP_M`, inside the world's bounds,
+and out of the start and goal clearance (``keep_out`` m from both plus its radius). A
+``waypoints`` obstacle gets a closed tour of :data:`TOUR_POINTS` free points whose legs stay
+clear of the static shapes; ``random_walk`` turns at up to :data:`RANDOM_WALK_TURN_RATE`.
+Presence: with both rates > 0 an obstacle alternates exponential present (mean
+1/disappear_rate) and absent (mean 1/appear_rate) spells, starting present with the stationary
+probability; with only ``disappear_rate`` it starts present and leaves for good; with only
+``appear_rate`` it starts absent and arrives for good.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.sim.dynamic import MOTIONS, DynamicObstacle
+from ros_jackal_ext.sim.geometry import Pose2D, World
+
+__all__ = ["KEYS", "RANDOM_WALK_TURN_RATE", "SPAWN_GAP_M", "TOUR_POINTS",
+           "DynamicObstaclesSpec", "draw_obstacles", "parse_dynamic_obstacles"]
+
+KEYS = ("count", "radius", "speed", "motion", "appear_rate", "disappear_rate")
+SPAWN_GAP_M = 0.05
+"""Least gap between a drawn obstacle and a static shape at the start (m)."""
+RANDOM_WALK_TURN_RATE = 1.0
+"""Largest |turn rate| of a drawn random walk (rad/s)."""
+TOUR_POINTS = 4
+"""Points of a drawn ``waypoints`` tour (it closes back to the first)."""
+SPAWN_TRIES = 5000
+"""Candidate positions per obstacle before the draw is declared impossible."""
+FOREVER_S = 1.0e9
+"""The end of a presence window that never closes (s); JSON has no infinity."""
+
+
+@dataclass(frozen=True)
+class DynamicObstaclesSpec:
+    """A validated ``dynamic_obstacles`` value: ranges (lo, hi) and the motions to draw from."""
+
+    count: tuple[int, int] = (8, 8)
+    radius: tuple[float, float] = (0.2, 0.4)
+    speed: tuple[float, float] = (0.2, 1.0)
+    motion: tuple[str, ...] = ("bounce",)
+    appear_rate: tuple[float, float] = (0.0, 0.0)
+    disappear_rate: tuple[float, float] = (0.0, 0.0)
+
+    def to_value(self) -> dict[str, Any]:
+        """The keyword form (a value where lo == hi), which parses back to this spec."""
+        out: dict[str, Any] = {}
+        for key in KEYS:
+            value = getattr(self, key)
+            if key == "motion":
+                out[key] = value[0] if len(value) == 1 else list(value)
+            else:
+                out[key] = value[0] if value[0] == value[1] else list(value)
+        return out
+
+
+def parse_dynamic_obstacles(value: Any, where: str = "EnvConfig",
+                            key: str = "dynamic_obstacles") -> DynamicObstaclesSpec | None:
+    """The keyword's value -> a spec, or None for none (None, 0).
+
+    Raises:
+        ConfigError: an unknown key, a negative or inverted range, a non-positive radius, an
+            unknown motion; the message names ``where`` and ``key.subkey``.
+    """
+    if value is None or isinstance(value, DynamicObstaclesSpec):
+        return value
+    if isinstance(value, bool):
+        msg = f"expected a count or a mapping with keys {list(KEYS)}, got {value!r}"
+        raise ConfigError(msg, where=where, field=key)
+    if isinstance(value, int):
+        if value < 0:
+            msg = f"expected a count >= 0, got {value!r}"
+            raise ConfigError(msg, where=where, field=key)
+        return DynamicObstaclesSpec(count=(value, value)) if value else None
+    if not isinstance(value, Mapping):
+        msg = f"expected a count or a mapping with keys {list(KEYS)}, got {value!r}"
+        raise ConfigError(msg, where=where, field=key)
+    for name in value:
+        if name not in KEYS:
+            msg = f"unknown key; valid keys: {', '.join(KEYS)}"
+            raise ConfigError(msg, where=where, field=f"{key}.{name}")
+    default = DynamicObstaclesSpec()
+    kwargs: dict[str, Any] = {}
+    for name in KEYS:
+        if name not in value:
+            continue
+        field = f"{key}.{name}"
+        if name == "motion":
+            kwargs[name] = _motions(value[name], where, field)
+        elif name == "count":
+            lo, hi = _range(value[name], where, field, integer=True)
+            kwargs[name] = (int(lo), int(hi))
+        else:
+            lo, hi = _range(value[name], where, field)
+            if name == "radius" and lo <= 0.0:
+                msg = f"expected a radius > 0 m, got {value[name]!r}"
+                raise ConfigError(msg, where=where, field=field)
+            kwargs[name] = (lo, hi)
+    spec = DynamicObstaclesSpec(**{**{k: getattr(default, k) for k in KEYS}, **kwargs})
+    return spec if spec.count[1] > 0 else None
+
+
+def _range(value: Any, where: str, field: str, *, integer: bool = False) -> tuple[float, float]:
+    kind = "an integer" if integer else "a number"
+    items = list(value) if isinstance(value, list | tuple) else [value, value]
+    if len(items) != 2:
+        msg = f"expected {kind} or [lo, hi], got {value!r}"
+        raise ConfigError(msg, where=where, field=field)
+    for item in items:
+        ok = isinstance(item, int) if integer else isinstance(item, int | float)
+        if isinstance(item, bool) or not ok or not math.isfinite(item):
+            msg = f"expected {kind} or [lo, hi] of finite values, got {value!r}"
+            raise ConfigError(msg, where=where, field=field)
+        if item < 0:
+            msg = f"expected values >= 0, got {value!r}"
+            raise ConfigError(msg, where=where, field=field)
+    lo, hi = float(items[0]), float(items[1])
+    if hi < lo:
+        msg = f"expected lo <= hi, got {value!r}"
+        raise ConfigError(msg, where=where, field=field)
+    return lo, hi
+
+
+def _motions(value: Any, where: str, field: str) -> tuple[str, ...]:
+    items = [value] if isinstance(value, str) else value
+    if not isinstance(items, list | tuple) or not items or \
+            any(m not in MOTIONS for m in items):
+        msg = f"expected one of {list(MOTIONS)} or a list of them, got {value!r}"
+        raise ConfigError(msg, where=where, field=field)
+    return tuple(items)
+
+
+class _FreeSpace:
+    """Gap of a circle to the static shapes, vectorised over the world's obstacles."""
+
+    def __init__(self, world: World) -> None:
+        self.boxes = np.array([[b.x, b.y, math.cos(b.yaw), math.sin(b.yaw), 0.5 * b.size_x,
+                                0.5 * b.size_y] for b in world.boxes]).reshape(-1, 6)
+        self.cyls = np.array([[c.x, c.y, c.radius] for c in world.cylinders]).reshape(-1, 3)
+
+    def gap(self, x: np.ndarray, y: np.ndarray, r: float) -> np.ndarray:
+        """Smallest gap (m, < 0 overlap) of circles (x[i], y[i], r) to any static shape."""
+        best = np.full(np.shape(x), np.inf)
+        if len(self.boxes):
+            b = self.boxes
+            dx, dy = x[..., None] - b[:, 0], y[..., None] - b[:, 1]
+            lx, ly = dx * b[:, 2] + dy * b[:, 3], -dx * b[:, 3] + dy * b[:, 2]
+            ex = np.maximum(np.abs(lx) - b[:, 4], 0.0)
+            ey = np.maximum(np.abs(ly) - b[:, 5], 0.0)
+            inside = (ex == 0.0) & (ey == 0.0)
+            d = np.where(inside, -np.minimum(b[:, 4] - np.abs(lx), b[:, 5] - np.abs(ly)),
+                         np.hypot(ex, ey))
+            best = np.minimum(best, (d - r).min(axis=-1))
+        if len(self.cyls):
+            c = self.cyls
+            d = np.hypot(x[..., None] - c[:, 0], y[..., None] - c[:, 1]) - c[:, 2]
+            best = np.minimum(best, (d - r).min(axis=-1))
+        return best
+
+
+def draw_obstacles(spec: DynamicObstaclesSpec, world: World, start: Pose2D, goal: Pose2D,
+                   rng: np.random.Generator, *, keep_out: float, horizon: float,
+                   where: str = "EnvConfig", key: str = "dynamic_obstacles"
+                   ) -> tuple[DynamicObstacle, ...]:
+    """One episode's obstacles (see the module docstring for the rules).
+
+    Args:
+        spec: what to draw.
+        world: the static world (free space, bounds).
+        start: the episode's start; obstacles start ``keep_out`` m + radius from it.
+        goal: the episode's goal, kept clear as the start is.
+        rng: the episode's generator.
+        keep_out: start/goal clearance (m).
+        horizon: the episode's longest duration (s): presence windows are drawn that far.
+        where: the source named in errors.
+        key: the key named in errors.
+
+    Raises:
+        ConfigError: no free position for an obstacle within SPAWN_TRIES tries (``key``).
+    """
+    free = _FreeSpace(world)
+    bounds = world.bounds or world.obstacle_bounds()
+    count = int(rng.integers(spec.count[0], spec.count[1] + 1))
+    out = []
+    for i in range(count):
+        radius = float(rng.uniform(*spec.radius))
+        speed = float(rng.uniform(*spec.speed))
+        motion = str(spec.motion[int(rng.integers(len(spec.motion)))])
+        appear = float(rng.uniform(*spec.appear_rate))
+        disappear = float(rng.uniform(*spec.disappear_rate))
+
+        def points(n: int, r: float = radius) -> np.ndarray:
+            return _free_points(free, bounds, start, goal, r, keep_out, rng, n, where, key)
+
+        x, y = points(1)[0]
+        heading = float(rng.uniform(-math.pi, math.pi))
+        windows = _windows(rng, appear, disappear, horizon)
+        name = f"dynamic_{i}"
+        if motion == "waypoints":
+            tour = _tour(free, (x, y), radius, points, rng)
+            legs = np.hypot(*np.diff(tour, axis=0).T)
+            times = np.concatenate([[0.0], np.cumsum(legs / max(speed, 1e-3))])
+            wps = tuple((float(t), float(px), float(py), 0.0)
+                        for t, (px, py) in zip(times, tour, strict=True))
+            out.append(DynamicObstacle(name, radius=radius, motion="waypoints", x=float(x),
+                                       y=float(y), speed=speed, waypoints=wps, loop=True,
+                                       windows=windows))
+        else:
+            out.append(DynamicObstacle(
+                name, radius=radius, motion=motion,  # type: ignore[arg-type]
+                x=float(x), y=float(y), speed=speed, heading=heading,
+                turn_rate=RANDOM_WALK_TURN_RATE if motion == "random_walk" else 0.0,
+                windows=windows, seed=int(rng.integers(2**62))))
+    return tuple(out)
+
+
+def _free_points(free: _FreeSpace, bounds: Any, start: Pose2D, goal: Pose2D, radius: float,
+                 keep_out: float, rng: np.random.Generator, n: int, where: str, key: str
+                 ) -> np.ndarray:
+    found: list[np.ndarray] = []
+    batch = 256
+    for _ in range(0, SPAWN_TRIES, batch):
+        x = rng.uniform(bounds.x_min + radius, max(bounds.x_min + radius, bounds.x_max - radius),
+                        batch)
+        y = rng.uniform(bounds.y_min + radius, max(bounds.y_min + radius, bounds.y_max - radius),
+                        batch)
+        ok = free.gap(x, y, radius) >= SPAWN_GAP_M
+        for px, py in ((start.x, start.y), (goal.x, goal.y)):
+            ok &= np.hypot(x - px, y - py) >= keep_out + radius
+        found.extend(np.stack([x[ok], y[ok]], axis=1))
+        if len(found) >= n:
+            return np.array(found[:n])
+    msg = (f"expected free space for an obstacle of radius {radius:.3f} m (clear of the static "
+           f"shapes and {keep_out:g} m from start and goal), found none in {SPAWN_TRIES} tries")
+    raise ConfigError(msg, where=where, field=key)
+
+
+def _tour(free: _FreeSpace, first: tuple[float, float], radius: float, points: Any,
+          rng: np.random.Generator) -> np.ndarray:
+    """A closed tour from ``first`` whose legs keep the circle off the static shapes."""
+    tour = [np.array(first)]
+    for _ in range(200):
+        if len(tour) == TOUR_POINTS:
+            break
+        cand = points(1)[0]
+        if _leg_free(free, tour[-1], cand, radius) and (
+                len(tour) < TOUR_POINTS - 1 or _leg_free(free, cand, tour[0], radius)):
+            tour.append(cand)
+    while len(tour) > 1 and not _leg_free(free, tour[-1], tour[0], radius):
+        tour.pop()  # the tour must close without crossing a static shape
+    if len(tour) > 1:
+        tour.append(tour[0])
+    return np.array(tour)
+
+
+def _leg_free(free: _FreeSpace, a: np.ndarray, b: np.ndarray, radius: float) -> bool:
+    n = max(2, math.ceil(float(np.hypot(*(b - a))) / 0.05) + 1)
+    s = np.linspace(0.0, 1.0, n)
+    return bool((free.gap(a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), radius)
+                 >= 0.0).all())
+
+
+def _windows(rng: np.random.Generator, appear: float, disappear: float, horizon: float
+             ) -> tuple[tuple[float, float], ...]:
+    if appear <= 0.0 and disappear <= 0.0:
+        return ()
+    if appear <= 0.0:
+        return ((0.0, float(rng.exponential(1.0 / disappear))),)
+    if disappear <= 0.0:
+        return ((float(rng.exponential(1.0 / appear)), FOREVER_S),)
+    present = bool(rng.random() < appear / (appear + disappear))
+    t, out, on = 0.0, [], 0.0
+    while t < horizon:
+        spell = float(rng.exponential(1.0 / (disappear if present else appear)))
+        if present:
+            on = t
+        t += spell
+        if present:
+            out.append((on, t))
+        present = not present
+    if out and out[-1][1] >= horizon:
+        out[-1] = (out[-1][0], FOREVER_S)
+    return tuple(out)

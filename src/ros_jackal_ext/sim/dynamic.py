@@ -1,0 +1,753 @@
+"""Dynamic obstacles: boxes and cylinders that move, appear and disappear, inside the sim step.
+
+Three motions (``DynamicObstacle.motion``):
+
+* ``waypoints``: Gazebo's actor script, a trajectory of (time, x, y, yaw) waypoints, linear in
+  time between them (yaw the shorter way round), optionally looping and delayed by
+  ``delay_start``. Before the delay it stands at the first waypoint; after the last waypoint of a
+  non-looping trajectory it stands at the last.
+* ``bounce``: constant speed along a heading; it reflects off the world's bounds and off the
+  static obstacles (a box moves without turning and bounces with its bounding circle).
+* ``random_walk``: constant speed, the heading turning at a rate redrawn uniformly in
+  [-turn_rate, turn_rate] every :data:`RANDOM_WALK_HOLD_S` seconds from the obstacle's own
+  seeded generator; it bounces like ``bounce``.
+
+Dynamic obstacles pass through each other and through the robot (they are kinematic, like
+Gazebo's actors): a contact with the robot is a collision event like a static one, after which
+the robot may move as long as it does not deepen the overlap (the teleport rule). Presence
+windows (``windows``, seconds since the reset) make an obstacle appear and disappear; an
+obstacle keeps moving while absent, but is invisible and intangible. An obstacle due to appear
+where it would touch the robot's footprint waits until it would not, so a dynamic obstacle never
+spawns overlapping the robot (nor does one at the reset).
+
+Time counts from the last :meth:`DynamicField.reset` (the simulator's ``set_pose``: the env's
+reset), as a Gazebo trajectory counts from the world's start. Everything runs inside one numba
+call per step; the obstacles' rows are written into copies of the static world's arrays, so the
+LiDAR kernel sees static and dynamic shapes in one cast. An absent obstacle's row is parked far
+outside every world (:data:`PARK_M`), where the LiDAR's and the collision broad phases skip it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+from typing import Any, Literal, NamedTuple
+
+import numpy as np
+from numba import njit
+
+from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.sim.collision import (
+    CompiledWorld,
+    near_obstacles,
+    rect_circle_separation,
+    rect_rect_separation,
+)
+from ros_jackal_ext.sim.geometry import Bounds, Pose2D, wrap_angle
+from ros_jackal_ext.sim.kinematics import arc, ramp
+
+__all__ = ["MOTIONS", "PARK_M", "RANDOM_WALK_HOLD_S", "SHAPES", "DynamicField",
+           "DynamicObstacle", "ObstacleState", "Waypoint"]
+
+Motion = Literal["waypoints", "bounce", "random_walk"]
+MOTIONS: tuple[str, ...] = ("waypoints", "bounce", "random_walk")
+ShapeKind = Literal["cylinder", "box"]
+SHAPES: tuple[str, ...] = ("cylinder", "box")
+RANDOM_WALK_HOLD_S = 0.5
+"""How long a random walk keeps one turn rate (s) before drawing the next."""
+PARK_M = 1.0e7
+"""Where an absent obstacle's row is parked (m): beyond every LiDAR range and broad phase."""
+_BISECTIONS = 18  # as the static kernel: a 0.02 m move located to < 1e-7 m
+
+Waypoint = tuple[float, float, float, float]
+"""(time s, x m, y m, yaw rad) of a trajectory point."""
+
+
+@dataclass(frozen=True)
+class DynamicObstacle:
+    """One moving obstacle: its shape, motion and presence windows (units m, s, rad).
+
+    ``x, y, yaw`` is the starting pose of ``bounce``/``random_walk`` (a ``waypoints`` obstacle
+    starts at its first waypoint); ``heading`` the starting direction of travel.
+    """
+
+    name: str
+    shape: ShapeKind = "cylinder"
+    radius: float = 0.3
+    """Cylinder radius (m)."""
+    size_x: float = 0.5
+    """Box edge along its x (m)."""
+    size_y: float = 0.5
+    """Box edge along its y (m)."""
+    height: float = 1.0
+    """Extent along z (m): only for exports (SDF, markers)."""
+    motion: Motion = "bounce"
+    x: float = 0.0
+    y: float = 0.0
+    yaw: float = 0.0
+    speed: float = 0.0
+    """m/s (bounce, random_walk)."""
+    heading: float = 0.0
+    """Initial direction of travel (rad, world frame)."""
+    turn_rate: float = 0.0
+    """random_walk: largest |turn rate| (rad/s)."""
+    waypoints: tuple[Waypoint, ...] = ()
+    loop: bool = True
+    delay_start: float = 0.0
+    windows: tuple[tuple[float, float], ...] = ()
+    """Presence windows [on, off) in seconds since the reset; empty: always present."""
+    seed: int = 0
+    """random_walk: seed of the obstacle's turn-rate generator."""
+
+    def __post_init__(self) -> None:
+        where = f"DynamicObstacle[{self.name}]"
+        if self.shape not in SHAPES:
+            msg = f"expected one of {list(SHAPES)}, got {self.shape!r}"
+            raise ConfigError(msg, where=where, field="shape")
+        if self.motion not in MOTIONS:
+            msg = f"expected one of {list(MOTIONS)}, got {self.motion!r}"
+            raise ConfigError(msg, where=where, field="motion")
+        for key in ("radius", "size_x", "size_y", "height"):
+            value = getattr(self, key)
+            if not (math.isfinite(value) and value > 0.0):
+                msg = f"expected a finite size > 0 m, got {value!r}"
+                raise ConfigError(msg, where=where, field=key)
+        for key in ("x", "y", "yaw", "heading", "speed", "turn_rate", "delay_start"):
+            if not math.isfinite(getattr(self, key)):
+                msg = f"expected a finite number, got {getattr(self, key)!r}"
+                raise ConfigError(msg, where=where, field=key)
+        for key in ("speed", "turn_rate", "delay_start"):
+            if getattr(self, key) < 0.0:
+                msg = f"expected a value >= 0, got {getattr(self, key)!r}"
+                raise ConfigError(msg, where=where, field=key)
+        if self.motion == "waypoints":
+            if not self.waypoints:
+                msg = "expected at least one waypoint for motion 'waypoints', got none"
+                raise ConfigError(msg, where=where, field="waypoints")
+            times = [w[0] for w in self.waypoints]
+            for i, w in enumerate(self.waypoints):
+                if len(w) != 4 or not all(math.isfinite(v) for v in w):
+                    msg = f"expected finite (time, x, y, yaw), got {w!r}"
+                    raise ConfigError(msg, where=where, field=f"waypoints[{i}]")
+                if i and times[i] <= times[i - 1]:
+                    msg = (f"expected increasing times, got {times[i]!r} after "
+                           f"{times[i - 1]!r}")
+                    raise ConfigError(msg, where=where, field=f"waypoints[{i}].time")
+        last = -math.inf
+        for i, (on, off) in enumerate(self.windows):
+            if not (math.isfinite(on) and on >= 0.0 and off > on and on >= last):
+                msg = (f"expected sorted, disjoint windows 0 <= on < off, got ({on!r}, "
+                       f"{off!r})")
+                raise ConfigError(msg, where=where, field=f"windows[{i}]")
+            last = off
+
+    @property
+    def bounding_radius(self) -> float:
+        """Radius of the cross-section's bounding circle (m)."""
+        if self.shape == "cylinder":
+            return self.radius
+        return 0.5 * math.hypot(self.size_x, self.size_y)
+
+    def start_pose(self) -> Pose2D:
+        """Where the obstacle is at time 0 (before any presence rule)."""
+        if self.motion == "waypoints":
+            _, x, y, yaw = self.waypoints[0]
+            return Pose2D(x, y, yaw)
+        return Pose2D(self.x, self.y, self.yaw)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-friendly fields (tuples as lists); :meth:`from_dict` inverts it."""
+        out: dict[str, Any] = {}
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name in ("waypoints", "windows"):
+                value = [list(w) for w in value]
+            out[f.name] = value
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], where: str = "DynamicObstacle") -> DynamicObstacle:
+        """Inverse of :meth:`to_dict`; unknown keys are errors naming ``where``."""
+        from ros_jackal_ext.config import from_dict
+
+        return from_dict(_ObstacleFields, data, where=where).build()
+
+
+@dataclass(frozen=True)
+class _ObstacleFields:
+    """The typed mirror of DynamicObstacle that config.from_dict validates (JSON -> obstacle)."""
+
+    name: str
+    shape: str = "cylinder"
+    radius: float = 0.3
+    size_x: float = 0.5
+    size_y: float = 0.5
+    height: float = 1.0
+    motion: str = "bounce"
+    x: float = 0.0
+    y: float = 0.0
+    yaw: float = 0.0
+    speed: float = 0.0
+    heading: float = 0.0
+    turn_rate: float = 0.0
+    waypoints: tuple[tuple[float, float, float, float], ...] = ()
+    loop: bool = True
+    delay_start: float = 0.0
+    windows: tuple[tuple[float, float], ...] = ()
+    seed: int = 0
+
+    def build(self) -> DynamicObstacle:
+        kwargs = {f.name: getattr(self, f.name) for f in fields(self)}
+        return DynamicObstacle(**kwargs)
+
+
+class ObstacleState(NamedTuple):
+    """Where one dynamic obstacle is now (world frame)."""
+
+    name: str
+    x: float
+    y: float
+    yaw: float
+    vx: float
+    """World-frame velocity (m/s)."""
+    vy: float
+    present: bool
+    shape: str = "cylinder"
+    radius: float = 0.3
+    """Cylinder radius (m)."""
+    size_x: float = 0.5
+    size_y: float = 0.5
+
+
+# Columns of the state array (one row per obstacle).
+_SHAPE, _MOTION, _ROW, _R, _HX, _HY, _X, _Y, _YAW, _C, _S = range(11)
+_VX, _VY, _SPEED, _TURN_MAX, _TURN, _HOLD, _PRESENT = range(11, 18)
+_WP0, _WPN, _LOOP, _DELAY, _W0, _WN, _EX, _EY = range(18, 26)
+_AX, _AY, _CLEAR = range(26, 29)  # near-list anchor, distance it may go unchecked
+_NCOL = 29
+NEAR_MARGIN_M = 1.0
+"""A bouncing obstacle lists the static shapes within this of where it was listed; it relists
+after moving that far (so a step costs no scan over the whole static world)."""
+
+
+def _state_rows(obstacles: Sequence[DynamicObstacle]) -> tuple[np.ndarray, np.ndarray,
+                                                              np.ndarray, np.ndarray]:
+    """(state, waypoints, windows, rng) arrays of the obstacles at time 0."""
+    st = np.zeros((len(obstacles), _NCOL))
+    wps: list[Waypoint] = []
+    wins: list[tuple[float, float]] = []
+    rows = {"box": 0, "cylinder": 0}
+    rng = np.zeros(max(1, len(obstacles)), dtype=np.uint64)
+    for i, ob in enumerate(obstacles):
+        pose = ob.start_pose()
+        r = st[i]
+        r[_SHAPE] = 1.0 if ob.shape == "box" else 0.0
+        r[_MOTION] = float(MOTIONS.index(ob.motion))
+        r[_ROW] = rows[ob.shape]
+        rows[ob.shape] += 1
+        r[_R] = ob.bounding_radius
+        r[_HX], r[_HY] = 0.5 * ob.size_x, 0.5 * ob.size_y
+        r[_X], r[_Y], r[_YAW] = pose.x, pose.y, pose.yaw
+        r[_C], r[_S] = math.cos(pose.yaw), math.sin(pose.yaw)
+        if ob.motion != "waypoints":
+            r[_VX], r[_VY] = ob.speed * math.cos(ob.heading), ob.speed * math.sin(ob.heading)
+        r[_SPEED], r[_TURN_MAX] = ob.speed, ob.turn_rate
+        r[_WP0], r[_WPN] = len(wps), len(ob.waypoints)
+        wps.extend(ob.waypoints)
+        r[_LOOP], r[_DELAY] = float(ob.loop), ob.delay_start
+        r[_W0], r[_WN] = len(wins), len(ob.windows)
+        wins.extend(ob.windows)
+        if ob.shape == "box":  # half extents of the (fixed-yaw) box's axis-aligned bounding box
+            c, s = abs(r[_C]), abs(r[_S])
+            r[_EX], r[_EY] = c * r[_HX] + s * r[_HY], s * r[_HX] + c * r[_HY]
+        else:
+            r[_EX] = r[_EY] = ob.radius
+        rng[i] = np.uint64(ob.seed & 0xFFFFFFFFFFFFFFFF)
+        r[_CLEAR] = -1.0  # list the near static shapes at the first move
+    wp_array = np.array(wps, dtype=np.float64).reshape(-1, 4)
+    win_array = np.array(wins, dtype=np.float64).reshape(-1, 2)
+    return st, wp_array, win_array, rng
+
+
+class DynamicField:
+    """The dynamic obstacles of one simulator and the combined arrays its kernels read.
+
+    Args:
+        compiled: the static world (its arrays are copied to the front of the combined ones).
+        obstacles: the dynamic obstacles (names must be unique).
+        bounds: what ``bounce`` and ``random_walk`` reflect off (the world's bounds).
+    """
+
+    def __init__(self, compiled: CompiledWorld, obstacles: Sequence[DynamicObstacle],
+                 bounds: Bounds) -> None:
+        names = [o.name for o in obstacles]
+        for i, name in enumerate(names):
+            if name in names[:i]:
+                msg = f"expected unique names, got {name!r} twice"
+                raise ConfigError(msg, where="dynamic obstacles", field="name")
+        self.obstacles = tuple(obstacles)
+        self.compiled = compiled
+        self._init, self._wps, self._wins, self._rng0 = _state_rows(self.obstacles)
+        self._st = self._init.copy()
+        self._rng = self._rng0.copy()
+        n_sb, n_sc = len(compiled.boxes), len(compiled.cylinders)
+        n_db = sum(o.shape == "box" for o in self.obstacles)
+        n_dc = len(self.obstacles) - n_db
+        self.boxes = np.zeros((n_sb + n_db, compiled.boxes.shape[1]))
+        self.boxes[:n_sb] = compiled.boxes
+        self.cylinders = np.zeros((n_sc + n_dc, compiled.cylinders.shape[1]))
+        self.cylinders[:n_sc] = compiled.cylinders
+        self._n_sb, self._n_sc = n_sb, n_sc
+        self._bounds = np.array([bounds.x_min, bounds.y_min, bounds.x_max, bounds.y_max])
+        n = len(self.obstacles)
+        self._near_b = np.zeros((n, max(1, n_sb)), dtype=np.int64)
+        self._near_c = np.zeros((n, max(1, n_sc)), dtype=np.int64)
+        self._near_n = np.zeros((n, 2), dtype=np.int64)
+        self._box_ids = np.empty(n_sb, dtype=np.int64)
+        self._cyl_ids = np.empty(n_sc, dtype=np.int64)
+        self._out = np.zeros(4)  # kernel results: collided, new, new dynamic, last kind
+        self.time = 0.0
+        self.last_contact_dynamic = False
+        self.dynamic_contacts = 0
+        self._index = {name: i for i, name in enumerate(names)}
+
+    def reset(self, robot_state: np.ndarray, params: np.ndarray) -> None:
+        """Time 0: every obstacle at its start, presence decided, none over the footprint."""
+        self._st[:] = self._init
+        self._rng[:] = self._rng0
+        self.time = 0.0
+        self.last_contact_dynamic = False
+        self.dynamic_contacts = 0
+        _move(self._st, self._wps, self._wins, self._rng, 0.0, 0.0, self._bounds,
+              self.compiled.boxes, self.compiled.cylinders, self._near_b, self._near_c,
+              self._near_n, robot_state[0], robot_state[1], robot_state[2], params,
+              self.boxes[self._n_sb:], self.cylinders[self._n_sc:])
+        _write_rows(self._st, self.boxes[self._n_sb:], self.cylinders[self._n_sc:])
+
+    def separation(self, x: float, y: float, yaw: float, params: np.ndarray) -> float:
+        """Smallest signed separation of the footprint at (x, y, yaw) to a present obstacle."""
+        return float(_dyn_sep(x, y, math.cos(yaw), math.sin(yaw), params, self._st))
+
+    def advance(self, state: np.ndarray, v_target: float, w_target: float, n_sub: int,
+                h: float, params: np.ndarray) -> tuple[bool, int]:
+        """One simulator step with moving obstacles (see ``simulator.advance`` for the robot)."""
+        c = self.compiled
+        _advance_dynamic(state, v_target, w_target, n_sub, h, params, c.boxes, c.box_radii,
+                         c.cylinders, self._box_ids, self._cyl_ids, self._st, self._wps,
+                         self._wins, self._rng, self.time, self._bounds, self._near_b,
+                         self._near_c, self._near_n, self.boxes[self._n_sb:],
+                         self.cylinders[self._n_sc:], self._out)
+        self.time += n_sub * h
+        collided, new, new_dyn, kind = (float(v) for v in self._out)
+        if kind >= 0.0:
+            self.last_contact_dynamic = kind > 0.5
+        self.dynamic_contacts += int(new_dyn)
+        return collided > 0.5, int(new)
+
+    def states(self) -> list[ObstacleState]:
+        """Every obstacle's pose, velocity and presence now."""
+        return [ObstacleState(o.name, float(r[_X]), float(r[_Y]), float(r[_YAW]),
+                              float(r[_VX]), float(r[_VY]), bool(r[_PRESENT]), o.shape,
+                              o.radius, o.size_x, o.size_y)
+                for o, r in zip(self.obstacles, self._st, strict=True)]
+
+    def move(self, name: str, pose: Pose2D, robot_state: np.ndarray, params: np.ndarray
+             ) -> None:
+        """Teleport obstacle ``name`` (``/gazebo/set_model_state``); its motion goes on from there.
+
+        A ``waypoints`` obstacle is back on its trajectory at the next sub-step, as an actor is.
+
+        Raises:
+            ConfigError: no dynamic obstacle of that name.
+        """
+        i = self._index.get(name)
+        if i is None:
+            msg = f"expected one of {sorted(self._index)}, got {name!r}"
+            raise ConfigError(msg, where="dynamic obstacles", field="name")
+        r = self._st[i]
+        r[_X], r[_Y], r[_YAW] = pose.x, pose.y, wrap_angle(pose.yaw)
+        r[_C], r[_S] = math.cos(r[_YAW]), math.sin(r[_YAW])
+        r[_PRESENT] = 0.0  # re-appears through the spawn rule: never onto the robot
+        _move(self._st, self._wps, self._wins, self._rng, self.time, 0.0, self._bounds,
+              self.compiled.boxes, self.compiled.cylinders, self._near_b, self._near_c,
+              self._near_n, robot_state[0], robot_state[1], robot_state[2], params,
+              self.boxes[self._n_sb:], self.cylinders[self._n_sc:], False)
+        _write_rows(self._st, self.boxes[self._n_sb:], self.cylinders[self._n_sc:])
+
+
+# -- kernels ------------------------------------------------------------------------------------
+
+@njit(cache=True, inline="always")
+def _uniform(rng: np.ndarray, i: int) -> float:
+    # splitmix64: one 64-bit state per obstacle, so motions do not depend on other obstacles.
+    z = rng[i] + np.uint64(0x9E3779B97F4A7C15)
+    rng[i] = z
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    z = z ^ (z >> np.uint64(31))
+    return float(z >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@njit(cache=True, inline="always")
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@njit(cache=True, inline="always")
+def _trajectory(wps: np.ndarray, k0: int, n: int, loop: bool, delay: float, t: float
+                ) -> tuple[float, float, float, float, float]:
+    """(x, y, yaw, vx, vy) on a waypoint trajectory at time t since the reset."""
+    t0, tn = wps[k0, 0], wps[k0 + n - 1, 0]
+    local = t - delay + t0  # the trajectory's own clock starts at its first waypoint
+    if n == 1 or local <= t0:
+        return wps[k0, 1], wps[k0, 2], wps[k0, 3], 0.0, 0.0
+    if local >= tn:
+        if not loop:
+            last = k0 + n - 1
+            return wps[last, 1], wps[last, 2], wps[last, 3], 0.0, 0.0
+        local = t0 + (local - t0) % (tn - t0)
+    k = k0
+    while k < k0 + n - 2 and wps[k + 1, 0] <= local:
+        k += 1
+    span = wps[k + 1, 0] - wps[k, 0]
+    a = (local - wps[k, 0]) / span
+    vx = (wps[k + 1, 1] - wps[k, 1]) / span
+    vy = (wps[k + 1, 2] - wps[k, 2]) / span
+    yaw = wps[k, 3] + a * _wrap(wps[k + 1, 3] - wps[k, 3])
+    return (wps[k, 1] + a * (wps[k + 1, 1] - wps[k, 1]),
+            wps[k, 2] + a * (wps[k + 1, 2] - wps[k, 2]), _wrap(yaw), vx, vy)
+
+
+@njit(cache=True, inline="always")
+def _wanted(wins: np.ndarray, w0: int, wn: int, t: float) -> bool:
+    if wn == 0:
+        return True
+    for k in range(w0, w0 + wn):  # noqa: SIM110 (numba: no generator expressions)
+        if wins[k, 0] <= t < wins[k, 1]:
+            return True
+    return False
+
+
+@njit(cache=True, inline="always")
+def _static_gap(x: float, y: float, r: float, sboxes: np.ndarray, scyls: np.ndarray,
+                near_b: np.ndarray, nb: int, near_c: np.ndarray, nc: int
+                ) -> tuple[float, float, float]:
+    """Smallest gap of the circle (x, y, r) to the listed static shapes, and its normal.
+
+    The unit normal points from the nearest shape towards the circle's centre.
+    """
+    best, nx, ny = math.inf, 0.0, 0.0
+    for k in range(nb):
+        b = sboxes[near_b[k]]
+        dx, dy = x - b[0], y - b[1]
+        lx, ly = dx * b[2] + dy * b[3], -dx * b[3] + dy * b[2]
+        px, py = min(max(lx, -b[4]), b[4]), min(max(ly, -b[5]), b[5])
+        ex, ey = lx - px, ly - py
+        d = math.sqrt(ex * ex + ey * ey)
+        if d > 0.0:
+            gap, ux, uy = d - r, ex / d, ey / d
+        else:  # centre inside the box: out along the axis of least penetration
+            if b[4] - abs(lx) < b[5] - abs(ly):
+                gap, ux, uy = -(b[4] - abs(lx)) - r, (1.0 if lx >= 0 else -1.0), 0.0
+            else:
+                gap, ux, uy = -(b[5] - abs(ly)) - r, 0.0, (1.0 if ly >= 0 else -1.0)
+        if gap < best:
+            best, nx, ny = gap, b[2] * ux - b[3] * uy, b[3] * ux + b[2] * uy
+    for k in range(nc):
+        q = scyls[near_c[k]]
+        dx, dy = x - q[0], y - q[1]
+        d = math.sqrt(dx * dx + dy * dy)
+        gap = d - q[2] - r
+        if gap < best:
+            best = gap
+            nx, ny = (dx / d, dy / d) if d > 0.0 else (1.0, 0.0)
+    return best, nx, ny
+
+
+@njit(cache=True, inline="always")
+def _obstacle_sep(x: float, y: float, c: float, s: float, params: np.ndarray,
+                  row: np.ndarray) -> float:
+    hx, hy = params[0], params[1]
+    if row[_SHAPE] > 0.5:
+        return rect_rect_separation(x, y, c, s, hx, hy, row[_X], row[_Y], row[_C], row[_S],
+                                    row[_HX], row[_HY], params[4])
+    return rect_circle_separation(x, y, c, s, hx, hy, row[_X], row[_Y], row[_R])
+
+
+@njit(cache=True, inline="always")
+def _dyn_sep(x: float, y: float, c: float, s: float, params: np.ndarray,
+             st: np.ndarray) -> float:
+    best = math.inf
+    reach = params[5]
+    for i in range(st.shape[0]):
+        row = st[i]
+        if row[_PRESENT] < 0.5:
+            continue
+        dx, dy = row[_X] - x, row[_Y] - y
+        lim = reach + row[_R] + best if best < math.inf else math.inf
+        if dx * dx + dy * dy > lim * lim:  # cannot beat the best so far
+            continue
+        best = min(best, _obstacle_sep(x, y, c, s, params, row))
+    return best
+
+
+@njit(cache=True)
+def _write_rows(st: np.ndarray, dboxes: np.ndarray, dcyls: np.ndarray) -> None:
+    for i in range(st.shape[0]):
+        row = st[i]
+        j = int(row[_ROW])
+        present = row[_PRESENT] > 0.5
+        if row[_SHAPE] > 0.5:
+            dboxes[j, 0] = row[_X] if present else PARK_M + 10.0 * i
+            dboxes[j, 1] = row[_Y] if present else PARK_M
+            dboxes[j, 2], dboxes[j, 3] = row[_C], row[_S]
+            dboxes[j, 4], dboxes[j, 5] = row[_HX], row[_HY]
+        else:
+            dcyls[j, 0] = row[_X] if present else PARK_M + 10.0 * i
+            dcyls[j, 1] = row[_Y] if present else PARK_M
+            dcyls[j, 2] = row[_R]
+
+
+@njit(cache=True)
+def _relist(st: np.ndarray, i: int, x: float, y: float, sboxes: np.ndarray,
+            scyls: np.ndarray, near_b: np.ndarray, near_c: np.ndarray,
+            near_n: np.ndarray) -> None:
+    """List the static shapes obstacle ``i``'s circle can touch within NEAR_MARGIN_M of (x, y)."""
+    reach = st[i, _R] + NEAR_MARGIN_M + 1e-6
+    nb = 0
+    for k in range(sboxes.shape[0]):
+        lim = reach + math.sqrt(sboxes[k, 4] * sboxes[k, 4] + sboxes[k, 5] * sboxes[k, 5])
+        dx, dy = sboxes[k, 0] - x, sboxes[k, 1] - y
+        if dx * dx + dy * dy <= lim * lim:
+            near_b[i, nb] = k
+            nb += 1
+    nc = 0
+    for k in range(scyls.shape[0]):
+        lim = reach + scyls[k, 2]
+        dx, dy = scyls[k, 0] - x, scyls[k, 1] - y
+        if dx * dx + dy * dy <= lim * lim:
+            near_c[i, nc] = k
+            nc += 1
+    near_n[i, 0], near_n[i, 1] = nb, nc
+    st[i, _AX], st[i, _AY] = x, y
+
+
+@njit(cache=True)
+def _static_check(st: np.ndarray, i: int, x: float, y: float, vx: float, vy: float,
+                  sboxes: np.ndarray, scyls: np.ndarray, near_b: np.ndarray,
+                  near_c: np.ndarray, near_n: np.ndarray) -> tuple[float, float, float, float]:
+    """Obstacle ``i`` proposes (x, y) at velocity (vx, vy): check it against the static shapes.
+
+    It reflects off a shape it would enter (and stays put), and renews how far it may go
+    unchecked (``_CLEAR``).
+    """
+    ox, oy = st[i, _X], st[i, _Y]
+    dx, dy = x - st[i, _AX], y - st[i, _AY]
+    if st[i, _CLEAR] < -0.5 or dx * dx + dy * dy > 0.25 * NEAR_MARGIN_M * NEAR_MARGIN_M:
+        _relist(st, i, x, y, sboxes, scyls, near_b, near_c, near_n)
+        dx = dy = 0.0
+    nb, nc = near_n[i, 0], near_n[i, 1]
+    gap = math.inf
+    if nb + nc:
+        gap, _, _ = _static_gap(x, y, st[i, _R], sboxes, scyls, near_b[i], nb, near_c[i], nc)
+        if gap < 0.0:  # would enter a static obstacle: reflect off it, stay put
+            _, ux, uy = _static_gap(ox, oy, st[i, _R], sboxes, scyls, near_b[i], nb,
+                                    near_c[i], nc)
+            dot = vx * ux + vy * uy
+            if dot < 0.0:
+                vx, vy = vx - 2.0 * dot * ux, vy - 2.0 * dot * uy
+            x, y = ox, oy
+            dx, dy = x - st[i, _AX], y - st[i, _AY]
+            gap = 0.0
+    # Unlisted shapes are > NEAR_MARGIN_M from the anchor's circle.
+    st[i, _CLEAR] = min(gap, NEAR_MARGIN_M - math.sqrt(dx * dx + dy * dy))
+    return x, y, vx, vy
+
+
+@njit(cache=True)
+def _random_turn(st: np.ndarray, i: int, rng: np.ndarray) -> None:
+    st[i, _TURN] = (2.0 * _uniform(rng, i) - 1.0) * st[i, _TURN_MAX]
+    st[i, _HOLD] += RANDOM_WALK_HOLD_S
+
+
+@njit(cache=True, inline="always")
+def _move(st: np.ndarray, wps: np.ndarray, wins: np.ndarray, rng: np.ndarray, t: float,
+          h: float, bounds: np.ndarray, sboxes: np.ndarray, scyls: np.ndarray,
+          near_b: np.ndarray, near_c: np.ndarray, near_n: np.ndarray, rx: float, ry: float,
+          ryaw: float, params: np.ndarray, dboxes: np.ndarray, dcyls: np.ndarray,
+          follow: bool = True) -> tuple[float, bool]:
+    """Move every obstacle to time ``t`` (``h`` after the last call) and settle its presence.
+
+    Returns an upper bound on how far any point of a present obstacle moved (m) and whether an
+    obstacle appeared (then no separation bound carries over). ``follow`` false leaves the
+    waypoint obstacles where they are (a teleport of one of them).
+    """
+    rc, rs = math.cos(ryaw), math.sin(ryaw)
+    skin = params[4]
+    most, appeared = 0.0, False
+    for i in range(st.shape[0]):
+        ox, oy, oyaw = st[i, _X], st[i, _Y], st[i, _YAW]
+        moved = 0.0
+        if st[i, _MOTION] < 0.5:
+            if follow:
+                x, y, yaw, vx, vy = _trajectory(wps, int(st[i, _WP0]), int(st[i, _WPN]),
+                                                st[i, _LOOP] > 0.5, st[i, _DELAY], t)
+                st[i, _X], st[i, _Y], st[i, _VX], st[i, _VY] = x, y, vx, vy
+                dx, dy = x - ox, y - oy
+                moved = math.sqrt(dx * dx + dy * dy)
+                if yaw != oyaw:
+                    st[i, _YAW], st[i, _C], st[i, _S] = yaw, math.cos(yaw), math.sin(yaw)
+                    moved += abs(_wrap(yaw - oyaw)) * st[i, _R]
+        elif h > 0.0:  # bounce / random walk, written out here: this is the hot loop
+            vx, vy = st[i, _VX], st[i, _VY]
+            if st[i, _MOTION] > 1.5:  # random walk: piecewise-constant turn rate
+                st[i, _HOLD] -= h
+                if st[i, _HOLD] <= 1e-12:
+                    _random_turn(st, i, rng)
+                turn = st[i, _TURN] * h
+                if turn != 0.0:
+                    c, s = math.cos(turn), math.sin(turn)
+                    vx, vy = c * vx - s * vy, s * vx + c * vy
+            x, y = ox + vx * h, oy + vy * h
+            ex, ey = st[i, _EX], st[i, _EY]
+            if x - ex < bounds[0] and vx < 0.0:
+                x, vx = 2.0 * (bounds[0] + ex) - x, -vx
+            elif x + ex > bounds[2] and vx > 0.0:
+                x, vx = 2.0 * (bounds[2] - ex) - x, -vx
+            if y - ey < bounds[1] and vy < 0.0:
+                y, vy = 2.0 * (bounds[1] + ey) - y, -vy
+            elif y + ey > bounds[3] and vy > 0.0:
+                y, vy = 2.0 * (bounds[3] - ey) - y, -vy
+            moved = st[i, _SPEED] * h  # a reflection only shortens the move
+            st[i, _CLEAR] -= moved
+            if st[i, _CLEAR] < 0.0:
+                x, y, vx, vy = _static_check(st, i, x, y, vx, vy, sboxes, scyls, near_b,
+                                             near_c, near_n)
+            st[i, _X], st[i, _Y], st[i, _VX], st[i, _VY] = x, y, vx, vy
+        was = st[i, _PRESENT] > 0.5
+        want = st[i, _WN] < 0.5 or _wanted(wins, int(st[i, _W0]), int(st[i, _WN]), t)
+        if want and not was:
+            if _obstacle_sep(rx, ry, rc, rs, params, st[i]) > skin:  # never onto the robot
+                st[i, _PRESENT] = 1.0
+                appeared = True
+        elif not want:
+            st[i, _PRESENT] = 0.0
+        present = st[i, _PRESENT] > 0.5
+        if was and present:
+            most = max(most, moved)
+        if present or was:
+            j = int(st[i, _ROW])
+            px = st[i, _X] if present else PARK_M + 10.0 * i
+            py = st[i, _Y] if present else PARK_M
+            if st[i, _SHAPE] > 0.5:
+                dboxes[j, 0], dboxes[j, 1], dboxes[j, 2], dboxes[j, 3] = px, py, st[i, _C], \
+                    st[i, _S]
+                dboxes[j, 4], dboxes[j, 5] = st[i, _HX], st[i, _HY]
+            else:
+                dcyls[j, 0], dcyls[j, 1], dcyls[j, 2] = px, py, st[i, _R]
+    return most, appeared
+
+
+@njit(cache=True, inline="always")
+def _seps(x: float, y: float, yaw: float, params: np.ndarray, boxes: np.ndarray,
+          cylinders: np.ndarray, box_ids: np.ndarray, nb: int, cyl_ids: np.ndarray, nc: int,
+          st: np.ndarray) -> tuple[float, float]:
+    """(static, dynamic) smallest signed separations of the footprint at (x, y, yaw)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    best = math.inf
+    hx, hy, skin = params[0], params[1], params[4]
+    for k in range(nb):
+        b = boxes[box_ids[k]]
+        best = min(best, rect_rect_separation(x, y, c, s, hx, hy, b[0], b[1], b[2], b[3], b[4],
+                                              b[5], skin))
+    for k in range(nc):
+        q = cylinders[cyl_ids[k]]
+        best = min(best, rect_circle_separation(x, y, c, s, hx, hy, q[0], q[1], q[2]))
+    return best, _dyn_sep(x, y, c, s, params, st)
+
+
+@njit(cache=True)
+def _advance_dynamic(state: np.ndarray, v_target: float, w_target: float, n_sub: int,
+                     h: float, params: np.ndarray, boxes: np.ndarray, box_radii: np.ndarray,
+                     cylinders: np.ndarray, box_ids: np.ndarray, cyl_ids: np.ndarray,
+                     st: np.ndarray, wps: np.ndarray, wins: np.ndarray, rng: np.ndarray,
+                     t0: float, bounds: np.ndarray, near_b: np.ndarray, near_c: np.ndarray,
+                     near_n: np.ndarray, dboxes: np.ndarray, dcyls: np.ndarray,
+                     out: np.ndarray) -> None:
+    """``simulator.advance`` with the obstacles moved first in every sub-step.
+
+    The robot's rule is the static one against static + present dynamic shapes: a move that
+    would overlap is cut back by bisection, and a move never deepens an overlap that exists at
+    the start of the sub-step (an obstacle that drove into the robot). The separation bound
+    that lets free sub-steps skip the check shrinks by the robot's travel and by the farthest
+    any obstacle moved; an appearance drops it.
+
+    ``out`` receives (collided, new contacts, new contacts with a dynamic obstacle, kind of the
+    last contact: -1 none this step, 0 static, 1 dynamic).
+    """
+    x, y, yaw, v, w = state[0], state[1], state[2], state[3], state[4]
+    touching = state[5] != 0.0
+    acc_v, acc_w, skin = params[2] * h, params[3] * h, params[4]
+    dt = n_sub * h
+    reach = params[5] + max(abs(v), abs(v_target)) * dt + skin + 1e-9
+    nb, nc = near_obstacles(x, y, reach, boxes, box_radii, cylinders, box_ids, cyl_ids)
+    s_sep, d_sep = _seps(x, y, yaw, params, boxes, cylinders, box_ids, nb, cyl_ids, nc, st)
+    sep = min(s_sep, d_sep)
+    budget = sep - skin
+    collided, new_contacts, new_dynamic, kind = False, 0, 0, -1.0
+    for k in range(n_sub):
+        moved, appeared = _move(st, wps, wins, rng, t0 + (k + 1) * h, h, bounds, boxes,
+                                cylinders, near_b, near_c, near_n, x, y, yaw, params, dboxes,
+                                dcyls)
+        budget = -math.inf if appeared else budget - moved
+        v, w = ramp(v, v_target, acc_v), ramp(w, w_target, acc_w)
+        nx, ny, nyaw = arc(x, y, yaw, v, w, h)
+        travel = (abs(v) + abs(w) * params[5]) * h
+        if travel < budget:
+            x, y, yaw, budget = nx, ny, nyaw, budget - travel
+            touching = False
+            continue
+        s_sep, d_sep = _seps(x, y, yaw, params, boxes, cylinders, box_ids, nb, cyl_ids, nc, st)
+        floor = min(0.0, s_sep, d_sep)  # never overlap, never deepen an existing overlap
+        ns, nd = _seps(nx, ny, nyaw, params, boxes, cylinders, box_ids, nb, cyl_ids, nc, st)
+        blocked = min(ns, nd) < floor
+        if not blocked:
+            x, y, yaw, s_sep, d_sep = nx, ny, nyaw, ns, nd
+        else:
+            lo, hi = 0.0, 1.0
+            for _ in range(_BISECTIONS):
+                mid = 0.5 * (lo + hi)
+                ms, md = _seps(x + mid * (nx - x), y + mid * (ny - y), yaw + mid * (nyaw - yaw),
+                               params, boxes, cylinders, box_ids, nb, cyl_ids, nc, st)
+                if min(ms, md) >= floor:
+                    lo, s_sep, d_sep = mid, ms, md
+                else:
+                    hi = mid
+            x, y, yaw = x + lo * (nx - x), y + lo * (ny - y), yaw + lo * (nyaw - yaw)
+            rest = (1.0 - lo) * h
+            tx, ty = x + v * rest * math.cos(yaw), y + v * rest * math.sin(yaw)
+            ts, td = _seps(tx, ty, yaw, params, boxes, cylinders, box_ids, nb, cyl_ids, nc, st)
+            ryaw = yaw + w * rest
+            rs, rd = _seps(x, y, ryaw, params, boxes, cylinders, box_ids, nb, cyl_ids, nc, st)
+            if v != 0.0 and min(ts, td) >= floor:
+                x, y, s_sep, d_sep, w = tx, ty, ts, td, 0.0
+            elif w != 0.0 and min(rs, rd) >= floor:
+                yaw, s_sep, d_sep, v = ryaw, rs, rd, 0.0
+            else:
+                v, w = 0.0, 0.0
+        sep = min(s_sep, d_sep)
+        budget = sep - skin
+        now = blocked or sep <= skin
+        if now:
+            collided = True
+            if not touching:
+                new_contacts += 1
+                kind = 1.0 if d_sep <= s_sep else 0.0
+                if kind > 0.5:
+                    new_dynamic += 1
+        touching = now
+    state[0], state[1], state[2] = x, y, (yaw + math.pi) % (2.0 * math.pi) - math.pi
+    state[3], state[4], state[5] = v, w, 1.0 if touching else 0.0
+    out[0] = 1.0 if collided else 0.0
+    out[1], out[2], out[3] = float(new_contacts), float(new_dynamic), kind
