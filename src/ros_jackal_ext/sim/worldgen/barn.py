@@ -68,13 +68,18 @@ def field_count(world: World) -> int:
     return sum(1 for c in world.cylinders if c.y > CHALLENGE_FIELD_ORIGIN[1])
 
 
-def _grid(rng: np.random.Generator, spec: BarnSpec, rows: int = GRID) -> np.ndarray:
+def _grid(rng: np.random.Generator, spec: BarnSpec, rows: int = GRID,
+          side_walls: bool = False) -> np.ndarray:
+    """The automaton's field; ``side_walls`` keeps the first and last column occupied throughout
+    (the challenge's fields: walls that clusters grow from, 36 % of the next column occupied)."""
     grid = rng.random((rows, GRID)) < rng.uniform(*spec.fill)
+    grid[:, [0, -1]] |= side_walls
     kernel = np.ones((3, 3), dtype=int)
     kernel[1, 1] = 0
     for _ in range(int(rng.integers(spec.smooth_iterations[0], spec.smooth_iterations[1] + 1))):
         nbrs = ndimage.convolve(grid.astype(int), kernel, mode="constant")
         grid = np.where(grid, nbrs >= spec.survive, nbrs >= spec.birth)
+        grid[:, [0, -1]] |= side_walls
     return grid
 
 
@@ -111,17 +116,19 @@ def barn_world(index: int, seed: int = 0, spec: BarnSpec | None = None,
 def challenge_like_world(index: int, seed: int = 0, max_tries: int = 20_000) -> World:
     """A crossable BARN field on the challenge's grid whose cylinder count follows the challenge's.
 
-    The target count is an inverse-CDF draw from :data:`CHALLENGE_FIELD_COUNTS`; fields are drawn
-    (fill 0.24-0.40, 1-3 smoothing steps, the BARN automaton) until one lands within 4 % (at
+    Like the challenge's, the field has walls of cylinders down both sides (its first and last
+    column, always occupied) and mostly small clusters between them. The target count is an
+    inverse-CDF draw from :data:`CHALLENGE_FIELD_COUNTS` (walls included); fields are drawn
+    (fill 0.12-0.36, 1-3 smoothing steps, the BARN automaton) until one lands within 4 % (at
     least 4 cylinders) of it and the robot can cross it from the challenge's start to its goal.
     """
     rng = np.random.default_rng([seed, 5000 + index])
     target = float(np.interp(rng.random(), np.linspace(0.0, 1.0, len(CHALLENGE_FIELD_COUNTS)),
                              CHALLENGE_FIELD_COUNTS))
     tolerance = max(4.0, 0.04 * target)
-    spec = BarnSpec(fill=(0.24, 0.40))
+    spec = BarnSpec(fill=(0.12, 0.36))
     for _ in range(max_tries):
-        grid = _grid(rng, spec, CHALLENGE_ROWS)
+        grid = _grid(rng, spec, CHALLENGE_ROWS, side_walls=True)
         if abs(int(grid.sum()) - target) > tolerance:
             continue
         world = _world(index, grid, CHALLENGE_FIELD_ORIGIN)
