@@ -4,6 +4,11 @@ Gazebo saves a world with every model twice: once as ``<world><model>`` (its def
 as ``<world><state><model>`` (the pose, link poses and scale at the time of saving). Gazebo applies
 the state when it loads the file, so the state wins here too; each collision is counted once, from
 its definition. Parsing uses defusedxml because world files come from other people.
+
+Moving obstacles are Gazebo's own form, ``<actor>`` with a ``<script><trajectory>`` of
+``<waypoint>`` (time, pose) and one box or cylinder collision (:func:`read_actor`,
+:func:`actor_sdf`); they load into ``World.actors`` as ``waypoints`` obstacles
+(sim/dynamic.py). A malformed script is an error, never a silent static obstacle.
 """
 
 from __future__ import annotations
@@ -22,11 +27,12 @@ import defusedxml.ElementTree as SafeET
 import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_text
-from ros_jackal_ext.errors import WorldError
+from ros_jackal_ext.errors import ConfigError, WorldError
 from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
+from ros_jackal_ext.sim.dynamic import DynamicObstacle
 from ros_jackal_ext.sim.geometry import Box, Cylinder, Shape, World
 
-__all__ = ["load_world", "save_world", "world_to_sdf"]
+__all__ = ["actor_sdf", "load_world", "read_actor", "save_world", "world_to_sdf"]
 
 _LOG = logging.getLogger(__name__)
 _UNSUPPORTED = ("mesh", "sphere", "polyline", "heightmap", "capsule", "ellipsoid", "image")
@@ -232,6 +238,8 @@ def load_world(path: str | Path, *, skip_unsupported: bool = False) -> World:
     for include in world.findall("include"):
         uri = (include.findtext("uri") or "").strip()
         reader.unsupported[(include.findtext("name") or uri).strip()] = f"<include> of {uri}"
+    actors = tuple(a for a in (read_actor(reader, actor) for actor in world.findall("actor"))
+                   if a is not None)
     if reader.unsupported:
         listing = ", ".join(f"{name} ({why})" for name, why in sorted(reader.unsupported.items()))
         msg = (f"expected box/cylinder/plane primitives, got unsupported models: {listing}")
@@ -242,7 +250,96 @@ def load_world(path: str | Path, *, skip_unsupported: bool = False) -> World:
         _LOG.warning("%s: skipped unsupported models: %s", source, listing)
     boxes = tuple(s for s in reader.shapes if isinstance(s, Box))
     cylinders = tuple(s for s in reader.shapes if isinstance(s, Cylinder))
-    return World(source.stem, boxes=boxes, cylinders=cylinders, source=source)
+    return World(source.stem, boxes=boxes, cylinders=cylinders, source=source, actors=actors)
+
+
+def read_actor(reader: _Reader, actor: Element) -> DynamicObstacle | None:
+    """An SDF ``<actor>`` with a ``<script><trajectory>`` -> a ``waypoints`` DynamicObstacle.
+
+    Gazebo's form: one link with one box or cylinder collision at the actor's origin, and a
+    script whose waypoints (time, pose) are world poses, linearly interpolated; ``<loop>``
+    (default true) and ``<delay_start>`` (default 0) are honoured. Returns None for an actor with
+    unsupported geometry (recorded in ``reader.unsupported``, so load_world fails or, with
+    ``skip_unsupported``, warns); a malformed script is always an error.
+
+    Raises:
+        WorldError: no script, no or several trajectories, no waypoints, non-increasing times,
+            several collisions, a collision off the actor's origin, auto_start false.
+    """
+    name = actor.get("name", "")
+    where = f"actor[{name}]"
+    path = reader.path
+    collisions = [(link, c) for link in actor.findall("link") for c in link.findall("collision")]
+    geometries = [c.find("geometry") for _, c in collisions]
+    kinds = [child.tag for g in geometries if g is not None for child in g]
+    if len(collisions) != 1 or kinds not in (["box"], ["cylinder"]):
+        got = "/".join(kinds) if kinds else ("no collision" if not collisions else "no geometry")
+        if len(collisions) > 1:
+            got = f"{len(collisions)} collisions"
+        reader.unsupported.setdefault(
+            f"{where}", f"expected one box or cylinder collision, got {got}")
+        return None
+    link, collision = collisions[0]
+    cwhere = f"{where}/link[{link.get('name', '')}]/collision"
+    for elem, label in ((link, f"{where}/link"), (collision, cwhere)):
+        offset = reader.pose(elem, label)
+        if offset is not None and (float(np.abs(offset.pos[:2]).max()) > 1e-9 or
+                                   abs(offset.yaw) > 1e-9):
+            msg = "expected the collision at the actor's origin (pose 0 0 z 0 0 0)"
+            raise WorldError(msg, where=path, field=f"{label}/pose")
+    geometry = collision.find("geometry")
+    assert geometry is not None
+    script = actor.find("script")
+    if script is None:
+        msg = "expected <script><trajectory> waypoints (a moving obstacle), got no <script>"
+        raise WorldError(msg, where=path, field=f"{where}/script")
+    if (script.findtext("auto_start") or "true").strip().lower() in ("0", "false"):
+        msg = "expected auto_start true (the trajectory starts with the episode), got false"
+        raise WorldError(msg, where=path, field=f"{where}/script/auto_start")
+    trajectories = script.findall("trajectory")
+    if len(trajectories) != 1:
+        msg = f"expected one <trajectory>, got {len(trajectories)}"
+        raise WorldError(msg, where=path, field=f"{where}/script/trajectory")
+    points = trajectories[0].findall("waypoint")
+    if not points:
+        msg = "expected at least one <waypoint>, got none"
+        raise WorldError(msg, where=path, field=f"{where}/script/trajectory/waypoint")
+    waypoints: list[tuple[float, float, float, float]] = []
+    for i, point in enumerate(points):
+        field = f"{where}/script/trajectory/waypoint[{i}]"
+        time_elem = point.find("time")
+        pose_elem = point.find("pose")
+        if time_elem is None or pose_elem is None:
+            msg = "expected <time> and <pose>, got " + ("no <time>" if time_elem is None
+                                                        else "no <pose>")
+            raise WorldError(msg, where=path, field=field)
+        t = reader.floats(time_elem, f"{field}/time", 1)[0]
+        if waypoints and t <= waypoints[-1][0]:
+            msg = f"expected increasing times, got {t!r} after {waypoints[-1][0]!r}"
+            raise WorldError(msg, where=path, field=f"{field}/time")
+        pose = _pose_from_xyzrpy(*reader.floats(pose_elem, f"{field}/pose", 6))
+        waypoints.append((t, float(pose.pos[0]), float(pose.pos[1]), pose.yaw))
+    loop = (script.findtext("loop") or "true").strip().lower() not in ("0", "false")
+    delay_elem = script.find("delay_start")
+    delay = 0.0 if delay_elem is None else reader.floats(delay_elem,
+                                                          f"{where}/script/delay_start", 1)[0]
+    try:
+        if kinds == ["box"]:
+            sx, sy, sz = reader.floats(_child(geometry, "box", "size"), f"{cwhere}/box/size", 3)
+            reader.sizes([sx, sy, sz], ("box/size[x]", "box/size[y]", "box/size[z]"), cwhere)
+            return DynamicObstacle(name, shape="box", size_x=sx, size_y=sy, height=sz,
+                                   motion="waypoints", waypoints=tuple(waypoints), loop=loop,
+                                   delay_start=delay)
+        cyl = geometry.find("cylinder")
+        assert cyl is not None
+        radius = reader.floats(_child(cyl, None, "radius"), f"{cwhere}/cylinder/radius", 1)[0]
+        length = reader.floats(_child(cyl, None, "length"), f"{cwhere}/cylinder/length", 1)[0]
+        reader.sizes([radius, length], ("cylinder/radius", "cylinder/length"), cwhere)
+        return DynamicObstacle(name, shape="cylinder", radius=radius, height=length,
+                               motion="waypoints", waypoints=tuple(waypoints), loop=loop,
+                               delay_start=delay)
+    except ConfigError as err:  # e.g. a negative delay_start
+        raise WorldError(str(err), where=path, field=where) from err
 
 
 _HEADER = """<?xml version="1.0"?>
@@ -270,8 +367,52 @@ def world_to_sdf(world: World) -> str:
     parts = [_HEADER.format(sun=_SUN, ground=_GROUND)]
     for name, shapes in models.items():
         parts.append(_model_sdf(name, shapes))
+    parts.extend(actor_sdf(actor) for actor in world.actors)
     parts.append("  </world>\n</sdf>\n")
     return "".join(parts)
+
+
+def actor_sdf(actor: DynamicObstacle) -> str:
+    """A ``waypoints`` obstacle as Gazebo's ``<actor>`` (what :func:`read_actor` reads back).
+
+    Raises:
+        WorldError: a motion or presence windows an SDF script cannot express (``bounce``,
+            ``random_walk`` and windows are drawn by the env, not stored in world files).
+    """
+    where = f"actor[{actor.name}]"
+    if actor.motion != "waypoints":
+        msg = f"expected motion 'waypoints' (the only one an SDF script has), got {actor.motion!r}"
+        raise WorldError(msg, where="world_to_sdf", field=f"{where}/motion")
+    if actor.windows:
+        msg = "expected no presence windows (an SDF actor is always there), got some"
+        raise WorldError(msg, where="world_to_sdf", field=f"{where}/windows")
+    z = 0.5 * actor.height
+    if actor.shape == "box":
+        geom = (f"<box><size>{_num(actor.size_x)} {_num(actor.size_y)} {_num(actor.height)}"
+                "</size></box>")
+    else:
+        geom = (f"<cylinder><radius>{_num(actor.radius)}</radius>"
+                f"<length>{_num(actor.height)}</length></cylinder>")
+    points = "".join(
+        f"          <waypoint><time>{_num(t)}</time>"
+        f"<pose>{_num(x)} {_num(y)} {_num(z)} 0 0 {_num(yaw)}</pose></waypoint>\n"
+        for t, x, y, yaw in actor.waypoints)
+    _, x0, y0, yaw0 = actor.waypoints[0]
+    return (f"    <actor name={quoteattr(actor.name)}>\n"
+            f"      <pose>{_num(x0)} {_num(y0)} {_num(z)} 0 0 {_num(yaw0)}</pose>\n"
+            "      <link name=\"link\">\n"
+            f"        <collision name=\"collision\"><geometry>{geom}</geometry></collision>\n"
+            f"        <visual name=\"visual\"><geometry>{geom}</geometry>{_MATERIAL}</visual>\n"
+            "      </link>\n"
+            "      <script>\n"
+            f"        <loop>{'true' if actor.loop else 'false'}</loop>\n"
+            f"        <delay_start>{_num(actor.delay_start)}</delay_start>\n"
+            "        <auto_start>true</auto_start>\n"
+            "        <trajectory id=\"0\" type=\"linear\">\n"
+            f"{points}"
+            "        </trajectory>\n"
+            "      </script>\n"
+            "    </actor>\n")
 
 
 def save_world(world: World, path: str | Path) -> None:
