@@ -9,7 +9,13 @@ LiDAR, commands and starts through its own YAML world; as a cross-check, the tab
 largest difference between its scan and ours at the first start pose (IR-SIM draws circles as
 polygons, so a few mm is expected there; boxes agree to float32 rounding).
 
-    .venv/bin/python bench/bench_sim.py [--steps N] [--irsim-steps M] [--json out.json]
+    .venv/bin/python bench/bench_sim.py [--steps N] [--irsim-steps M] [--dynamic K]
+        [--json out.json]
+
+The dynamic figure (issue 15) runs the same commands and starts with K moving obstacles
+(default 20) drawn as the env draws them (``envs.dynamic_obstacles``: cylinders of radius
+0.2-0.4 m at 0.2-1.0 m/s, ``bounce``, seeded per world) beside the world's static ones; the
+goal is >= 20,000 steps/s in the 16 x 16 m worlds. ``--dynamic 0`` skips it.
 """
 
 from __future__ import annotations
@@ -76,6 +82,32 @@ def run_ours(sim: Simulator, cmds: np.ndarray, starts: list[Pose2D]) -> tuple[fl
     return len(cmds) / (time.perf_counter() - t0), resets
 
 
+def run_dynamic(sim: Simulator, cmds: np.ndarray, starts: list[Pose2D], count: int,
+                seed: int) -> float:
+    """Steps per second of ``run_ours`` with ``count`` moving obstacles (NaN when 0).
+
+    The obstacles keep 1 m from the first start (as the env keeps them out of the start's
+    clearance); later starts may meet them, which the resets handle like static contacts.
+    """
+    if count <= 0:
+        return math.nan
+    from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
+
+    spec = parse_dynamic_obstacles({"count": count, "radius": [0.2, 0.4], "speed": [0.2, 1.0],
+                                    "motion": "bounce"})
+    assert spec is not None
+    obstacles = draw_obstacles(spec, sim.world, starts[0], starts[0],
+                               np.random.default_rng([seed, 15]), keep_out=1.0,
+                               horizon=len(cmds) * DT)
+    sim.set_dynamic_obstacles(obstacles)
+    try:
+        run_ours(sim, cmds[:50], starts)  # JIT warm-up of the dynamic kernels
+        rate, _ = run_ours(sim, cmds, starts)
+    finally:
+        sim.set_dynamic_obstacles(())
+    return rate
+
+
 def irsim_yaml(world: World, robot: JackalConfig, lidar: LidarConfig, start: Pose2D) -> dict:
     b = world.bounds
     obstacles = [{"shape": {"name": "polygon", "vertices": [list(p) for p in box.corners()]},
@@ -134,6 +166,8 @@ def main() -> None:
                         "(IR-SIM, 0 to skip)")
     parser.add_argument("--worlds", nargs="*", default=[f"world_{i}" for i in range(16)],
                         help="world names in worlds/ or .world paths")
+    parser.add_argument("--dynamic", type=int, default=20, help="moving obstacles of the "
+                        "dynamic figure (0 to skip)")
     parser.add_argument("--json", type=Path, help="also write the figures here")
     args = parser.parse_args()
     logging.disable(logging.WARNING)
@@ -151,25 +185,30 @@ def main() -> None:
             ours, resets = run_ours(sim, cmds, starts)
             peer, scan_diff = (run_irsim(sim, cmds[:args.irsim_steps], starts, Path(tmp))
                                if args.irsim_steps else (math.nan, math.nan))
+            dynamic = run_dynamic(sim, cmds, starts, args.dynamic, index)
             rows.append({"world": name, "boxes": len(world.boxes),
                          "cylinders": len(world.cylinders), "ours_steps_per_s": ours,
                          "resets": resets, "irsim_steps_per_s": peer, "ratio": ours / peer,
-                         "max_scan_difference_m": scan_diff})
-            print(f"{name}: {ours:,.0f} steps/s, IR-SIM {peer:,.1f} steps/s", flush=True)
+                         "max_scan_difference_m": scan_diff,
+                         "dynamic_obstacles": args.dynamic,
+                         "ours_dynamic_steps_per_s": dynamic})
+            print(f"{name}: {ours:,.0f} steps/s, IR-SIM {peer:,.1f} steps/s, "
+                  f"{args.dynamic} moving obstacles {dynamic:,.0f} steps/s", flush=True)
 
     print(f"\nSimulator steps/s ({platform.processor() or platform.machine()}, 1 process, "
           f"{args.steps} steps/world, IR-SIM {args.irsim_steps} steps/world)\n")
     print("| world | boxes | cylinders | ours (steps/s) | IR-SIM (steps/s) | ratio "
-          "| max scan diff (m) |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+          f"| max scan diff (m) | ours, {args.dynamic} moving (steps/s) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
         print(f"| {r['world']} | {r['boxes']} | {r['cylinders']} | {r['ours_steps_per_s']:,.0f} "
               f"| {r['irsim_steps_per_s']:,.1f} | {r['ratio']:,.0f}x "
-              f"| {r['max_scan_difference_m']:.2g} |")
+              f"| {r['max_scan_difference_m']:.2g} | {r['ours_dynamic_steps_per_s']:,.0f} |")
     ours_mean = float(np.mean([r["ours_steps_per_s"] for r in rows]))
     peer_mean = float(np.mean([r["irsim_steps_per_s"] for r in rows]))
+    dyn_mean = float(np.mean([r["ours_dynamic_steps_per_s"] for r in rows]))
     print(f"| **mean** | | | **{ours_mean:,.0f}** | **{peer_mean:,.1f}** | "
-          f"**{ours_mean / peer_mean:,.0f}x** | |")
+          f"**{ours_mean / peer_mean:,.0f}x** | | **{dyn_mean:,.0f}** |")
     if args.json:
         atomic_write_text(args.json, json.dumps({"dt": DT, "steps": args.steps,
                                                  "irsim_steps": args.irsim_steps,
