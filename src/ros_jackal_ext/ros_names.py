@@ -15,8 +15,10 @@ __all__ = [
     "CMD_VEL_CONTROLLER",
     "COLLISION",
     "COLLISION_COUNT",
+    "COLLISION_DYNAMIC",
     "GET_MODEL_STATE",
     "GOAL",
+    "MODEL_STATES",
     "ODOM",
     "ODOM_FRAME",
     "PAUSE_PHYSICS",
@@ -44,6 +46,10 @@ COLLISION = "/collision"
 """std_msgs/Bool of jackal_helper's collision publisher (Gazebo publishes only ``true``)."""
 COLLISION_COUNT = "/collision_count"
 """std_msgs/UInt32, contact events since the last teleport (ours, not Gazebo's)."""
+COLLISION_DYNAMIC = "/collision_dynamic"
+"""std_msgs/Bool, the latest contact since the teleport was with a moving obstacle (ours)."""
+MODEL_STATES = "/gazebo/model_states"
+"""gazebo_msgs/ModelStates: the robot and the moving obstacles (gazebo_ros's topic)."""
 CLOCK = "/clock"
 GOAL = "/move_base_simple/goal"
 """geometry_msgs/PoseStamped, RViz's "2D Nav Goal"."""

@@ -8,6 +8,10 @@ topic is timed by its bag record time, one clock for all of them (sim time when 
 arrived since the previous sample (Gazebo publishes only ``true``, at its contact rate; our
 recorder and sim node publish the flag with every state).
 
+With moving obstacles (issue 15) the bag also holds ``/gazebo/model_states`` (the obstacles'
+tracks: every model but the robot, at each message) and ``/collision_dynamic`` (whether the
+latest contact was with a moving obstacle; each sample takes the latest value at or before it).
+
 The result is plain arrays (:class:`BagRun`): what a run *is* (samples), not what it scored.
 Measuring it is the evaluation's job (``evaluation.metrics.measure``), the same code a live run
 goes through, so this package needs nothing above ``sim/``.
@@ -23,7 +27,7 @@ import numpy as np
 from rosbags.highlevel import AnyReader
 
 from ros_jackal_ext import ros_names
-from ros_jackal_ext.bags.recorder import typestore
+from ros_jackal_ext.bags.recorder import ROBOT_MODEL, typestore
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.files import require_regular_file
 
@@ -43,6 +47,12 @@ class BagRun(NamedTuple):
     """The goal (x, y), odom frame (m)."""
     plan: np.ndarray
     """The last plan published, (M, 2) in the odom frame; empty without a planner."""
+    dynamic: np.ndarray | None = None
+    """Per sample: the latest contact was with a moving obstacle (bool); None: the bag has no
+    /gazebo/model_states (a run without moving obstacles)."""
+    tracks: dict[str, np.ndarray] | None = None
+    """Model name -> its (x, y) in every /gazebo/model_states message that lists it, [K, 2];
+    the robot (``jackal``) left out. None without that topic."""
 
 
 def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRun:
@@ -60,7 +70,10 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     odom: list[tuple[int, float, float, float]] = []
     hits: list[int] = []
     plan = np.zeros((0, 2))
-    wanted = {ros_names.GOAL, ros_names.ODOM, ros_names.COLLISION, ros_names.PLAN}
+    kinds: list[tuple[int, bool]] = []
+    tracks: dict[str, list[tuple[float, float]]] | None = None
+    wanted = {ros_names.GOAL, ros_names.ODOM, ros_names.COLLISION, ros_names.PLAN,
+              ros_names.MODEL_STATES, ros_names.COLLISION_DYNAMIC}
     try:
         with AnyReader([file], default_typestore=typestore()) as reader:
             connections = [c for c in reader.connections if c.topic in wanted]
@@ -74,6 +87,14 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
                         hits.append(t)
                 elif conn.topic == ros_names.GOAL:
                     goals.append((t, (msg.pose.position.x, msg.pose.position.y)))
+                elif conn.topic == ros_names.MODEL_STATES:
+                    tracks = {} if tracks is None else tracks
+                    for name, pose in zip(msg.name, msg.pose, strict=True):
+                        if name != ROBOT_MODEL:
+                            tracks.setdefault(name, []).append((pose.position.x,
+                                                                pose.position.y))
+                elif conn.topic == ros_names.COLLISION_DYNAMIC:
+                    kinds.append((t, bool(msg.data)))
                 else:
                     plan = np.array([(q.pose.position.x, q.pose.position.y) for q in msg.poses])
     except Exception as err:  # rosbags raises several unrelated types for a bad file
@@ -94,7 +115,21 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     stamps = np.array([s[0] for s in odom if s[0] >= start_ns], dtype=np.int64)
     collided = _collided(stamps, np.array(hits, dtype=np.int64))
     times = (stamps - stamps[0]) * 1e-9
-    return BagRun(times, samples[:, 1:4], collided, (float(goal[0]), float(goal[1])), plan)
+    dynamic = None if tracks is None else _latest(stamps, kinds)
+    return BagRun(times, samples[:, 1:4], collided, (float(goal[0]), float(goal[1])), plan,
+                  dynamic, None if tracks is None else
+                  {name: np.array(xy, dtype=np.float64) for name, xy in tracks.items()})
+
+
+def _latest(stamps: np.ndarray, values: list[tuple[int, bool]]) -> np.ndarray:
+    """Per sample stamp: the latest value stamped at or before it (False before any)."""
+    if not values:
+        return np.zeros(len(stamps), dtype=bool)
+    values.sort(key=lambda v: v[0])
+    times = np.array([v[0] for v in values], dtype=np.int64)
+    flags = np.array([v[1] for v in values], dtype=bool)
+    k = np.searchsorted(times, stamps, side="right") - 1
+    return np.where(k >= 0, flags[np.maximum(k, 0)], False)
 
 
 def _goal_before_motion(goals: list[tuple[int, tuple[float, float]]],

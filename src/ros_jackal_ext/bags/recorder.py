@@ -23,6 +23,13 @@ Topics, as Gazebo + jackal_helper + move_base publish them (frames REP 105, stam
 | /collision                    | std_msgs/Bool              |                           |
 | /move_base_simple/goal        | geometry_msgs/PoseStamped  | odom                      |
 | /move_base/NavfnROS/plan      | nav_msgs/Path              | odom                      |
+| /gazebo/model_states          | gazebo_msgs/ModelStates    | world (= odom here)       |
+| /collision_dynamic            | std_msgs/Bool              |                           |
+
+The last two only in runs with moving obstacles (issue 15): the robot ("jackal") and every
+obstacle present, as gazebo_ros publishes its models, and whether the latest contact was with a
+moving obstacle (ours). ``gazebo_msgs/ModelStates`` is registered from its definition (same
+md5sum as gazebo_msgs'), as TFMessage is.
 """
 
 from __future__ import annotations
@@ -30,6 +37,7 @@ from __future__ import annotations
 import importlib
 import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -39,10 +47,11 @@ from rosbags.rosbag1 import Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from ros_jackal_ext import ros_names
+from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.lidar import LidarConfig
 
-__all__ = ["TOPICS", "BagRecorder", "stamp_ns", "typestore"]
+__all__ = ["MODEL_STATES_MSG", "ROBOT_MODEL", "TOPICS", "BagRecorder", "stamp_ns", "typestore"]
 
 TOPICS = {
     "scan": (ros_names.SCAN, "sensor_msgs/msg/LaserScan"),
@@ -53,16 +62,23 @@ TOPICS = {
     "collision": (ros_names.COLLISION, "std_msgs/msg/Bool"),
     "goal": (ros_names.GOAL, "geometry_msgs/msg/PoseStamped"),
     "plan": (ros_names.PLAN, "nav_msgs/msg/Path"),
+    "model_states": (ros_names.MODEL_STATES, "gazebo_msgs/msg/ModelStates"),
+    "collision_dynamic": (ros_names.COLLISION_DYNAMIC, "std_msgs/msg/Bool"),
 }
 """Recorder key -> (topic, message type); the names live in :mod:`ros_jackal_ext.ros_names`."""
 ODOM_FRAME, BASE_FRAME = ros_names.ODOM_FRAME, ros_names.BASE_FRAME
 _TF_MESSAGE = "geometry_msgs/TransformStamped[] transforms\n"
+MODEL_STATES_MSG = ("string[] name\ngeometry_msgs/Pose[] pose\ngeometry_msgs/Twist[] twist\n")
+"""gazebo_msgs/ModelStates without its comments (what its md5sum is computed from)."""
+ROBOT_MODEL = "jackal"
 
 
 def typestore() -> Any:
     """The ROS1_NOETIC typestore plus tf2_msgs/TFMessage (which rosbags does not ship)."""
     store = get_typestore(Stores.ROS1_NOETIC)
     store.register(get_types_from_msg(_TF_MESSAGE, "tf2_msgs/msg/TFMessage"))
+    if "gazebo_msgs/msg/ModelStates" not in store.types:
+        store.register(get_types_from_msg(MODEL_STATES_MSG, "gazebo_msgs/msg/ModelStates"))
     return store
 
 
@@ -163,6 +179,22 @@ class BagRecorder:
             lidar.angle_increment, 0.0, self.scan_period, lidar.range_min, lidar.range_max,
             np.ascontiguousarray(scan, dtype=np.float32), np.zeros(0, dtype=np.float32)))
         self._write("collision", t, t_["std_msgs/msg/Bool"](bool(collided)))
+
+    def model_states(self, t: float, pose: Pose2D, velocity: tuple[float, float],
+                     obstacles: Sequence[ObstacleState], dynamic_collision: bool) -> None:
+        """The robot and the present moving obstacles (world frame), and the contact kind."""
+        present = [o for o in obstacles if o.present]
+        vec = self._t["geometry_msgs/msg/Vector3"]
+        v, w = velocity
+        twists = [self._t["geometry_msgs/msg/Twist"](
+            vec(v * math.cos(pose.yaw), v * math.sin(pose.yaw), 0.0), vec(0.0, 0.0, w))]
+        twists += [self._t["geometry_msgs/msg/Twist"](vec(o.vx, o.vy, 0.0), vec(0.0, 0.0, 0.0))
+                   for o in present]
+        poses = [self._pose(pose.x, pose.y, pose.yaw)]
+        poses += [self._pose(o.x, o.y, o.yaw) for o in present]
+        self._write("model_states", t, self._t["gazebo_msgs/msg/ModelStates"](
+            [ROBOT_MODEL, *(o.name for o in present)], poses, twists))
+        self._write("collision_dynamic", t, self._t["std_msgs/msg/Bool"](bool(dynamic_collision)))
 
     def command(self, t: float, v: float, w: float) -> None:
         """The velocity command sent at ``t``."""

@@ -150,7 +150,7 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
     for bag in bags:
         name, run = _bag_run(bag)
         data = read_bag(bag, goal)
-        samples = RunSamples(data.times, data.poses, data.collided, data.goal)
+        samples = RunSamples(data.times, data.poses, data.collided, data.goal, data.dynamic)
         if name in known:
             path = known[name]
         elif graph is not None:
@@ -161,7 +161,7 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
             msg = f"expected a path named {name!r} in {paths_file}, got none"
             raise ConfigError(msg, where=bag, field="name")
         records.append(RunRecord(path, run, samples, measure(samples, success_radius), None,
-                                 data.plan))
+                                 data.plan, data.tracks or {}))
     order = {name: k for k, name in enumerate(known)}
     records.sort(key=lambda r: (order.get(r.path.name, len(order)), _natural(r.path.name), r.run))
     path_set = PathSet(tuple({r.path.name: r.path for r in records}.values()), "")

@@ -13,6 +13,9 @@ run's that recorded it by construction, and a bag from ``rosbag record`` is meas
   simulator; a release and re-touch inside one 0.2 s control step is not resolved (the
   simulator's own ``collision_count``, which sees sub-steps, may be higher in that rare case).
 * **reached**: some sample lies within ``success_radius`` of the goal; the run ends at the first.
+* **collisions_dynamic**: the collision events whose first sample says the contact was with a
+  moving obstacle (``RunSamples.dynamic``, from the simulator's contact kind); the rest are
+  static. Runs without moving obstacles carry no such samples (None).
 
 A :class:`RunRecord` is one finished run, live or read from a bag: what the result directory
 (:mod:`~.results`) is written from.
@@ -20,7 +23,7 @@ A :class:`RunRecord` is one finished run, live or read from a bag: what the resu
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -45,6 +48,9 @@ class RunSamples:
     poses: np.ndarray
     collided: np.ndarray
     goal: tuple[float, float]
+    dynamic: np.ndarray | None = None
+    """[N] bool: the latest contact at each sample was with a moving obstacle; None: a run
+    without moving obstacles."""
 
     def __post_init__(self) -> None:
         n = len(self.times)
@@ -52,6 +58,9 @@ class RunSamples:
             msg = (f"expected times [N>0], poses [N, 3], collided [N], got {self.times.shape}, "
                    f"{self.poses.shape}, {self.collided.shape}")
             raise ConfigError(msg, where="RunSamples", field="shapes")
+        if self.dynamic is not None and self.dynamic.shape != (n,):
+            msg = f"expected dynamic [N={n}], got {self.dynamic.shape}"
+            raise ConfigError(msg, where="RunSamples", field="dynamic")
 
 
 @dataclass(frozen=True)
@@ -68,6 +77,8 @@ class RunMetrics:
     """(x, y) where each collision event began, [collisions, 2]."""
     trajectory: np.ndarray
     """(x, y) of the measured samples, [steps + 1, 2]."""
+    collisions_dynamic: int | None = None
+    """Of ``collisions``, those with a moving obstacle (None: a run without them)."""
 
 
 @dataclass(frozen=True)
@@ -82,6 +93,8 @@ class RunRecord:
     """The sum of rewards; None for a run read from a bag (a bag holds no rewards)."""
     plan: np.ndarray
     """The planner's last plan, (M, 2); empty without a planner."""
+    tracks: dict[str, np.ndarray] = field(default_factory=dict)
+    """Moving obstacle name -> its (x, y) at every sample, [N, 2] (figures); empty if none."""
 
 
 def collision_starts(times: np.ndarray, collided: np.ndarray,
@@ -107,6 +120,8 @@ def measure(samples: RunSamples, success_radius: float,
     distance = float(np.hypot(*np.diff(xy, axis=0).T).sum()) if end > 1 else 0.0
     # nanoseconds, as bag stamps: 400 steps of 0.2 s sum to 80.0000000000006 in floats
     time_s = round(float(times[-1] - times[0]), 9)
+    dynamic = (None if samples.dynamic is None
+               else int(np.count_nonzero(samples.dynamic[:end][starts])))
     return RunMetrics(time_s=time_s, distance=distance,
                       collisions=len(starts), reached=bool(inside.size), steps=end - 1,
-                      collision_points=xy[starts], trajectory=xy)
+                      collision_points=xy[starts], trajectory=xy, collisions_dynamic=dynamic)

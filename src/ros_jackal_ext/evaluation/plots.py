@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.sim.geometry import World
-from ros_jackal_ext.sim.render import draw_world
+from ros_jackal_ext.sim.render import draw_dynamic, draw_world
 
 __all__ = ["RunTrace", "plot_comparison", "plot_path", "plot_path_set"]
 
@@ -70,9 +70,15 @@ def _draw(ax: Axes, world: World, path: TestPath, optimal: np.ndarray,
 
 
 def plot_path(out: str | Path, world: World, path: TestPath, optimal: np.ndarray,
-              traces: Sequence[RunTrace], label: str = "run") -> None:
-    """One PNG: a test path's world, optimal path and every run of it."""
+              traces: Sequence[RunTrace], label: str = "run",
+              tracks: Mapping[str, np.ndarray] | None = None) -> None:
+    """One PNG: a test path's world, optimal path and every run of it.
+
+    ``tracks``: moving obstacle name -> its (x, y) over a run, drawn dotted (issue 15).
+    """
     fig, ax = plt.subplots(figsize=(7.5, 7.5))
+    if tracks:
+        draw_dynamic(ax, (), dict(tracks))
     _draw(ax, world, path, optimal, {label: traces})
     ax.legend(loc="upper left", fontsize=7, framealpha=0.85)
     fig.tight_layout()

@@ -51,9 +51,9 @@ from ros_jackal_ext.evaluation.statistics import success_with_ci
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.geometry import World
 
-__all__ = ["COLUMNS", "ResultDir", "Row", "compare_markdown", "read_csv", "read_result_dir",
-           "result_row", "results_markdown", "summary", "worlds_of", "write_csv",
-           "write_result_dir"]
+__all__ = ["COLUMNS", "DYNAMIC_COLUMNS", "ResultDir", "Row", "collision_split", "compare_markdown",
+           "read_csv", "read_result_dir", "result_row", "results_markdown", "summary", "worlds_of",
+           "write_csv", "write_result_dir"]
 
 COLUMNS = ("path", "run", "world", "time_s", "distance_m", "collisions", "reached", "score",
            "failure", "distance_penalty", "time_penalty", "collision_penalty",
@@ -85,6 +85,17 @@ def result_row(path: TestPath, run: int, metrics: RunMetrics, config: ScoreConfi
         "steps": str(metrics.steps),
         "return": "" if episode_return is None else f"{episode_return:.4f}",
     }
+
+
+DYNAMIC_COLUMNS = ("collisions_static", "collisions_dynamic")
+"""Columns after COLUMNS of a result set with moving obstacles (issue 15)."""
+
+
+def collision_split(metrics: RunMetrics) -> Row:
+    """``collisions`` split into static and moving-obstacle contacts (a static run: all static)."""
+    dynamic = metrics.collisions_dynamic or 0
+    return {"collisions_static": str(metrics.collisions - dynamic),
+            "collisions_dynamic": str(dynamic)}
 
 
 def write_csv(path: str | Path, rows: Sequence[Row]) -> None:
@@ -243,6 +254,9 @@ def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: Pa
         The CSV rows, one per record.
     """
     rows = [result_row(r.path, r.run, r.metrics, score, r.episode_return) for r in records]
+    if any(r.metrics.collisions_dynamic is not None for r in records):  # moving obstacles
+        rows = [{**row, **collision_split(r.metrics)} for row, r in zip(rows, records,
+                                                                          strict=True)]
     if extra is not None:
         rows = [{**row, **more} for row, more in zip(rows, extra, strict=True)]
     traces: dict[str, list[RunTrace]] = {}
@@ -275,10 +289,14 @@ def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: Pa
                       if r.path.name == name]
             order = sorted(range(len(values)), key=lambda k: values[k])[:FIGURE_RUNS]
             shown[name] = [traces[name][k] for k in order]
+    tracks: dict[str, dict[str, np.ndarray]] = {}  # each path's first run's moving obstacles
+    for r in records:
+        tracks.setdefault(r.path.name, r.tracks)
     for path in paths.paths:
         if path.name in shown:
             plot_path(directory / f"{path.name}.png", worlds[path.world], path, best[path.name],
-                      shown[path.name], label=str(meta.get("label", "run")))
+                      shown[path.name], label=str(meta.get("label", "run")),
+                      tracks=tracks.get(path.name) or None)
     if len(worlds) == 1:  # an overview like Fig. 4.1 when all paths share one world
         (world,) = worlds.values()
         plot_path_set(directory / "paths.png", world, paths.paths, best)

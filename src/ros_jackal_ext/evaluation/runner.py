@@ -147,21 +147,39 @@ def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig |
 class _StateLog:
     """Samples of one run, optionally mirrored into a bag as they happen."""
 
-    def __init__(self, recorder: BagRecorder | None, clock_s: float) -> None:
-        self.recorder, self.clock_s = recorder, clock_s
+    def __init__(self, recorder: BagRecorder | None, clock_s: float, tap: Tap) -> None:
+        self.recorder, self.clock_s, self.tap = recorder, clock_s, tap
         self.times: list[float] = []
         self.poses: list[Pose2D] = []
         self.collided: list[bool] = []
+        self.dynamic: list[bool] = []  # the latest contact was with a moving obstacle
+        self.tracks: dict[str, list[tuple[float, float]]] = {}
+        self.moving = False  # the run has moving obstacles (set at its first sample)
 
     def add(self, tr: Transition) -> None:
         prev = self.poses[-1] if self.poses else tr.pose
         dt = tr.time - self.times[-1] if self.times else 0.0
+        states = self.tap.dynamic_states()
+        if not self.times:
+            self.moving = bool(states)
         self.times.append(tr.time)
         self.poses.append(tr.pose)
         self.collided.append(bool(tr.collided))
+        self.dynamic.append(bool(tr.dynamic_collision))
+        for state in states:  # where each was while present (a bag lists only those)
+            if state.present:
+                self.tracks.setdefault(state.name, []).append((state.x, state.y))
         if self.recorder is not None:
-            self.recorder.state(self.clock_s + tr.time, tr.pose, _body_twist(prev, tr.pose, dt),
-                                tr.scan, tr.collided)
+            twist = _body_twist(prev, tr.pose, dt)
+            self.recorder.state(self.clock_s + tr.time, tr.pose, twist, tr.scan, tr.collided)
+            if self.moving:
+                self.recorder.model_states(self.clock_s + tr.time, tr.pose, twist, states,
+                                           tr.dynamic_collision)
+
+    def samples(self, goal: tuple[float, float]) -> RunSamples:
+        return RunSamples(np.array(self.times), np.array(self.poses, dtype=np.float64),
+                          np.array(self.collided), goal,
+                          np.array(self.dynamic) if self.moving else None)
 
 
 def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[np.ndarray],
@@ -176,9 +194,14 @@ def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[n
     ``clock_s`` the sim time its stamps start at. ``until`` is one more stop rule, shown every
     transition from the reset's on (a protocol whose clock starts mid-run, as BARN's does).
     """
-    options = {"world": path.world, "start": path.start, "goal": (*path.goal, 0.0)}
+    options: dict[str, Any] = {"world": path.world, "start": path.start,
+                               "goal": (*path.goal, 0.0)}
+    if path.dynamic_obstacles is not None:  # a seeded task draws the same obstacles every time
+        options["dynamic_obstacles"] = path.dynamic_obstacles
+        if path.seed is not None:
+            options["dynamic_seed"] = [path.seed, seed]
     obs, _ = env.reset(seed=seed, options=options)
-    log = _StateLog(recorder, clock_s)
+    log = _StateLog(recorder, clock_s, tap)
     if recorder is not None:
         recorder.goal(clock_s, *path.goal)
     assert tap.last is not None
@@ -206,11 +229,11 @@ def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[n
         if (info["success"] or truncated or terminated or distance > max_distance
                 or collisions > score.max_collisions or (until is not None and until(tap.last))):
             break
-    samples = RunSamples(np.array(log.times), np.array(log.poses, dtype=np.float64),
-                      np.array(log.collided), path.goal)
+    samples = log.samples(path.goal)
     plan = plan_of()
     return RunRecord(path, run, samples, measure(samples, success_radius), total,
-                     np.zeros((0, 2)) if plan is None else plan)
+                     np.zeros((0, 2)) if plan is None else plan,
+                     {name: np.array(xy) for name, xy in log.tracks.items()})
 
 
 def _plan_source(env: gym.Env[np.ndarray, np.ndarray]) -> Callable[[], np.ndarray | None]:
