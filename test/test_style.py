@@ -17,7 +17,7 @@ def _run(*argv: str) -> subprocess.CompletedProcess[str]:
 
 
 def test_ruff_passes():
-    done = _run("ruff", "check", "src", "test", "bench")
+    done = _run("ruff", "check", "src", "test", "bench", "scripts/make_results")
     assert done.returncode == 0, done.stdout + done.stderr
 
 

@@ -1,0 +1,60 @@
+"""scripts/make_results: its blocks in the docs are what it regenerates from the shipped models."""
+
+import importlib.machinery
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from ros_jackal_ext.paths import package_root
+
+SCRIPT = package_root() / "scripts" / "make_results"
+
+
+def _module():
+    loader = importlib.machinery.SourceFileLoader("make_results", str(SCRIPT))
+    spec = importlib.util.spec_from_loader("make_results", loader)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["make_results"] = module  # dataclasses look their module up there
+    loader.exec_module(module)
+    return module
+
+
+def _check(*sections: str, tmp_path: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, str(SCRIPT), "--check", "--only", *sections,
+                           "--eval-dir", str(tmp_path)], capture_output=True, text=True,
+                          timeout=900, check=False)
+
+
+def test_models_block_matches_the_cards(tmp_path):
+    done = _check("models", tmp_path=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+@pytest.mark.slow  # evaluates every seed model on three test sets (about a minute per model)
+def test_seed_study_block_matches_a_fresh_evaluation(tmp_path):
+    done = _check("seeds", tmp_path=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_replace_block_rewrites_only_between_its_markers(tmp_path):
+    module = _module()
+    text = ("prose\n<!-- make_results:a -->\nold\n<!-- /make_results:a -->\nmore\n"
+            "<!-- make_results:b -->\nkeep\n<!-- /make_results:b -->\n")
+    out = module.replace_block(text, "a", ["| x |", "new"], tmp_path / "doc.md")
+    assert out == text.replace("old\n", "| x |\nnew\n")
+    with pytest.raises(SystemExit, match=r"doc\.md: expected the markers '<!-- make_results:c"):
+        module.replace_block(text, "c", ["x"], tmp_path / "doc.md")
+
+
+def test_cells_count_successes_with_their_wilson_interval():
+    module = _module()
+    rows = [{"success": "yes", "score": "100.0", "collisions": "0"}] * 8 + \
+        [{"success": "no", "score": "0.0", "collisions": "2"}] * 2
+    assert module.success_cell(rows) == "8/10 (49-94 %)"
+    assert module.score_cell(rows) == "80.0"
+    assert module.collisions_cell(rows) == "0.40"
+    assert module.pm([1.0, 2.0, 3.0]) == "2.0 ± 1.0"
+    assert module.pm([]) == "-"
