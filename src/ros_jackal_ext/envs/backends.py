@@ -24,11 +24,11 @@ from ros_jackal_ext.errors import ConfigError, SimulatorError
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.imperfections import ImperfectSimulator
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import load_world
-from ros_jackal_ext.sim.simulator import Simulator
 
 __all__ = ["BACKENDS", "Backend", "SimBackend", "Transition", "make_backend"]
 
@@ -54,6 +54,9 @@ class Transition(NamedTuple):
     """Contact events since the last reset."""
     time: float
     """Simulated seconds since the last reset."""
+    odometry: Pose2D | None = None
+    """The pose the robot believes in, when its odometry drifts (domain randomization); None:
+    the ground truth ``pose``. The policy's goal vector is computed from it."""
     dynamic_collision: bool = False
     """The latest contact event since the reset was with a moving obstacle (sim/dynamic.py)."""
     dynamic_collision_count: int = 0
@@ -103,12 +106,12 @@ class SimBackend:
         self._robot = robot if robot is not None else JackalConfig()
         self._lidar = lidar if lidar is not None else LidarConfig()
         self._seed = seed
-        self._sims: dict[str, Simulator] = {}
-        self._sim: Simulator | None = None
+        self._sims: dict[str, ImperfectSimulator] = {}
+        self._sim: ImperfectSimulator | None = None
         self._elapsed = 0.0  # own clock: sim.time never rewinds, so differences would drift
 
     @property
-    def simulator(self) -> Simulator:
+    def simulator(self) -> ImperfectSimulator:
         """The current world's simulator (after :meth:`load_world`)."""
         if self._sim is None:
             msg = "expected load_world() before reset()/step(), got no world loaded"
@@ -119,8 +122,9 @@ class SimBackend:
         """Switch to ``world``'s simulator, built on first use and kept for later visits."""
         sim = self._sims.get(world)
         if sim is None:
-            sim = Simulator(load_world(resolve_world(world)), self._robot, self._lidar,
-                            self._seed)
+            # Perfect until a scenario brings imperfections (sim/imperfections.py).
+            sim = ImperfectSimulator(load_world(resolve_world(world)), self._robot, self._lidar,
+                                     self._seed)
             self._sims[world] = sim
         self._sim = sim
         return sim.world
@@ -135,16 +139,17 @@ class SimBackend:
         sim.set_pose(start)
         if self._lidar.noise_std > 0.0:
             sim.seed(_noise_seed(self._seed, start))
+        sim.apply(None if scenario is None else scenario.imperfections)
         self._elapsed = 0.0
-        return Transition(sim.scan(), sim.pose, False, 0, 0.0)
+        return Transition(sim.scan(), sim.pose, False, 0, 0.0, _odometry(sim))
 
     def step(self, v: float, w: float, dt: float) -> Transition:
         """Drive the current simulator for ``dt`` seconds at (v m/s, w rad/s)."""
         sim = self.simulator
         info = sim.step(v, w, dt)
-        self._elapsed += dt
+        self._elapsed += sim.last_period  # dt, or the jittered period (imperfections)
         return Transition(sim.scan(), sim.pose, info.collided, sim.collision_count,
-                          self._elapsed, dynamic_collision=sim.last_contact_dynamic,
+                          self._elapsed, _odometry(sim), dynamic_collision=sim.last_contact_dynamic,
                           dynamic_collision_count=sim.dynamic_collision_count)
 
     def dynamic_states(self) -> list[ObstacleState]:
@@ -155,6 +160,12 @@ class SimBackend:
         """Drop every simulator; nothing else is held in-process."""
         self._sims.clear()
         self._sim = None
+
+
+def _odometry(sim: ImperfectSimulator) -> Pose2D | None:
+    """The drifting odometry, or None when it is the ground truth."""
+    imp = sim.imperfections
+    return sim.odometry if imp is not None and imp.odometry_drifts else None
 
 
 def _noise_seed(seed: int, start: Pose2D) -> int:

@@ -14,6 +14,7 @@ from typing import Any
 from ros_jackal_ext.config import from_dict, spec
 from ros_jackal_ext.envs.dynamic_obstacles import DynamicObstaclesSpec, parse_dynamic_obstacles
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.sim.randomization import DomainRandomization, parse_randomization
 
 __all__ = ["EnvConfig", "env_config"]
 
@@ -61,6 +62,13 @@ class EnvConfig:
     """Half the Jackal's 0.43 m width: the inscribed disk of the footprint (see envs/tasks.py)."""
     task_max_tries: int = spec(100_000, doc="randomized task: candidate pairs before giving up",
                                low=1)
+    domain_randomization: str | dict[str, Any] | None = spec(  # noqa: RUF009 (a field)
+        None, doc="sim-to-real imperfections drawn per episode: a preset (none, mild, "
+        "realistic, harsh) or a dict of ranges (sim/randomization.py)")
+    """None and ``none`` keep the perfect simulator. A dict may start from a ``preset`` and set
+    dotted or nested keys (``{"preset": "realistic", "lidar": {"dropout": 0.05}}``), each a
+    number or ``[low, high]``; see :func:`~ros_jackal_ext.sim.randomization.parse_randomization`.
+    """
     dynamic_obstacles: int | dict[str, Any] | None = spec(  # noqa: RUF009 (a field)
         None, doc="moving obstacles drawn at every reset: a count or a dict with keys count, "
         "radius, speed, motion, appear_rate, disappear_rate (envs/dynamic_obstacles.py)")
@@ -69,6 +77,7 @@ class EnvConfig:
 
     def __post_init__(self) -> None:
         parse_dynamic_obstacles(self.dynamic_obstacles)  # errors name the key
+        parse_randomization(self.domain_randomization)  # errors name the key
         for low, high, equal_ok in (("min_v", "max_v", False), ("min_w", "max_w", False),
                                     ("task_min_distance", "task_max_distance", True)):
             lo, hi = getattr(self, low), getattr(self, high)
@@ -76,6 +85,11 @@ class EnvConfig:
                 relation = ">=" if equal_ok else ">"
                 msg = f"expected a value {relation} {low} ({lo:g}), got {hi!r}"
                 raise ConfigError(msg, where="EnvConfig", field=high)
+
+    @property
+    def randomization(self) -> DomainRandomization:
+        """``domain_randomization``, validated (no imperfection when it is None)."""
+        return parse_randomization(self.domain_randomization)
 
     @property
     def dynamic(self) -> DynamicObstaclesSpec | None:

@@ -19,6 +19,7 @@ from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.paths import worlds_dir
 from ros_jackal_ext.sim.dynamic import DynamicObstacle
 from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.randomization import Imperfections
 from ros_jackal_ext.sim.scenario import Scenario
 
 __all__ = ["MotionControlContinuousLaser"]
@@ -26,6 +27,8 @@ __all__ = ["MotionControlContinuousLaser"]
 _RESET_OPTIONS = ("world", "start", "goal", "dynamic_obstacles", "dynamic_seed")
 _DYNAMIC_STREAM = 15
 """Tags the dynamic obstacles' generator's seed ([seed, 15]) apart from the task's."""
+_DR_STREAM = 16
+"""Tags the domain-randomization generator's seed ([seed, 16]) apart from the task's."""
 
 
 class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
@@ -111,9 +114,13 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         self._steps = 0
         self._distance = self._traveled = 0.0
         self._trajectory: list[tuple[float, float]] = []
+        self._randomization = cfg.randomization  # sim-to-real imperfections (off by default)
+        self._dr_rng: np.random.Generator | None = None
+        self.imperfections: Imperfections | None = None
         self.scenario = Scenario()
         """This episode's scenario, as handed to the backend (empty: nothing drawn)."""
         self._dyn_rng: np.random.Generator | None = None
+        """This episode's drawn imperfections (None without domain randomization)."""
 
     # -- gymnasium API -------------------------------------------------------------------------
 
@@ -137,7 +144,9 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
             self._start = Pose2D(*(float(v) for v in options["start"]))
         if "goal" in options:
             self._goal = Pose2D(*(float(v) for v in options["goal"]))
-        scenario = Scenario(dynamic_obstacles=self._draw_dynamic(seed, options))
+        self.imperfections = self._draw_imperfections(seed)
+        scenario = Scenario(dynamic_obstacles=self._draw_dynamic(seed, options),
+                            imperfections=self.imperfections)
         self.scenario = scenario
         # An empty scenario is not passed: a Backend written before scenarios keeps working.
         transition = (self.backend.reset(self._start) if scenario.empty
@@ -150,7 +159,8 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         self._distance = math.hypot(dx, dy)
         self._trajectory = [(pose.x, pose.y)]
         # Upstream's reset observation carries the action (0, 0).
-        obs = build_observation(self.config, transition.scan, pose, dx, dy, 0.0, 0.0)
+        obs = build_observation(self.config, transition.scan, *self._believed(transition), 0.0,
+                                0.0)
         return obs, self._info(transition, dx, dy, False)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
@@ -172,7 +182,7 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         reward = self._reward(progress, transition.collided, success, terminated or truncated)
         if self.render_mode is not None:
             self._trajectory.append((pose.x, pose.y))
-        obs = build_observation(cfg, transition.scan, pose, dx, dy, v, w)
+        obs = build_observation(cfg, transition.scan, *self._believed(transition), v, w)
         return obs, reward, terminated, truncated, self._info(transition, dx, dy, success)
 
     def render(self) -> np.ndarray | None:
@@ -202,6 +212,20 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
 
     # -- internals -----------------------------------------------------------------------------
 
+    def _draw_imperfections(self, seed: int | None) -> Imperfections | None:
+        """This episode's imperfections, from the reset's seed (None when there are none).
+
+        Their own generator, seeded by ``reset(seed=)``, keeps the task draws of
+        ``self.np_random`` as they are without randomization.
+        """
+        if not self._randomization.enabled:
+            return None
+        if seed is not None:
+            self._dr_rng = np.random.default_rng([seed, _DR_STREAM])
+        elif self._dr_rng is None:
+            self._dr_rng = np.random.default_rng(int(self.np_random.integers(2**63 - 1)))
+        return self._randomization.draw(self._dr_rng)
+
     def _draw_dynamic(self, seed: int | None, options: dict[str, Any]
                       ) -> tuple[DynamicObstacle, ...]:
         """This episode's dynamic obstacles (envs/dynamic_obstacles.py); none without the kwarg.
@@ -225,6 +249,11 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         return draw_obstacles(spec, self._world, self._start, self._goal, self._dyn_rng,
                               keep_out=cfg.task_clearance,
                               horizon=cfg.max_step * cfg.time_step + 1.0, where=where)
+
+    def _believed(self, transition: Transition) -> tuple[Pose2D, float, float]:
+        """The pose the policy sees (odometry when it drifts) and the goal offset from it."""
+        pose = transition.odometry if transition.odometry is not None else transition.pose
+        return pose, self._goal.x - pose.x, self._goal.y - pose.y
 
     def _task(self, name: str, world: World) -> tuple[Pose2D, Pose2D]:
         cfg = self.config

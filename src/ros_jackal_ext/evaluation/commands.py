@@ -39,6 +39,10 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--backend", default="sim", choices=("sim", "ros"),
                    help="sim: in-process (default); ros: through a running sim node/Gazebo")
     p.add_argument("--label", default="", help="name of this result set in compare")
+    p.add_argument("--perturb", nargs="+", default=[], metavar="PRESET|KEY=VALUE",
+                   help="sim-to-real imperfections: a preset (none, mild, realistic, harsh) "
+                   "and/or KEY=VALUE over its dotted keys, e.g. lidar.dropout=0.05 "
+                   "actuation.latency=0,2 (a range)")
     p.add_argument("--out", type=Path, required=True, help="result directory")
     p.set_defaults(func=_evaluate)
 
@@ -97,7 +101,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         raise ConfigError(msg, where="evaluate", field="--runs")
     records = evaluate(EvalSettings(args.model, args.paths, args.out, args.planner, args.preset,
                                     args.runs, args.seed, args.record_bags, args.backend,
-                                    args.label, args.lookahead))
+                                    args.label, args.lookahead, tuple(args.perturb)))
     print(f"{len(records)} runs -> {args.out}/results.csv, results.md, <path>.png")
     return 0
 

@@ -42,6 +42,9 @@ class EvalSettings:
     lookahead: float | None = None
     """Distance of the planner's local goal along its plan (m; None: PlannerConfig's 1 m).
     Only with planner="global"."""
+    perturb: tuple[str, ...] = ()
+    """``--perturb``: a domain-randomization preset and/or KEY=VALUE pairs
+    (sim/randomization.py ``parse_perturbation``); empty: the perfect simulator."""
 
 
 def evaluate(settings: EvalSettings) -> list[RunRecord]:
@@ -57,8 +60,11 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     if settings.planner not in ("none", "global"):
         msg = f"expected 'none' or 'global', got {settings.planner!r}"
         raise ConfigError(msg, where="evaluate", field="--planner")
+    from ros_jackal_ext.sim.randomization import parse_perturbation
+
     planner = _planner_config(settings)
     score = preset(settings.preset)
+    perturbation = parse_perturbation(settings.perturb, where="evaluate --perturb")
     path_set = load_paths(settings.paths)
     if settings.record_bags is not None:  # fail before driving, not after the first paths
         for path in path_set.paths:
@@ -70,7 +76,8 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     policy = load_policy(settings.model)
     backend = make_backend(settings.backend)
     env, tap = make_eval_env(backend, score, planner,
-                             policy.sizes.stack_frame)
+                             policy.sizes.stack_frame,
+                             domain_randomization=perturbation.as_dict() or None)
     success_radius = EnvConfig().success_radius
     records: list[RunRecord] = []
     clock = CLOCK_START_S
@@ -101,6 +108,8 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
             "planner": settings.planner, "runs": settings.runs, "seed": settings.seed,
             "lookahead": None if planner is None else planner.lookahead,
             "backend": settings.backend, "label": label, "source": "live"}
+    if perturbation.enabled:
+        meta["perturb"] = " ".join(settings.perturb)
     title = f"Evaluation: {Path(settings.model).name} on {Path(settings.paths).name}"
     write_result_dir(records, settings.out, paths=path_set, score=score, meta=meta, title=title)
     return records

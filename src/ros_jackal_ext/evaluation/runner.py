@@ -120,13 +120,15 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
 
 def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,
                   stack_frame: int, time_step: float = 0.2, *,
-                  success_radius: float | None = None
+                  success_radius: float | None = None,
+                  domain_randomization: dict[str, Any] | str | None = None
                   ) -> tuple[gym.Env[np.ndarray, np.ndarray], Tap]:
     """The env for evaluation: no collision cap, a step cap at the preset's time limit.
 
     With a ``planner`` config the policy sees the mapless planner's local goal (Experiment 2).
     ``success_radius`` (m) is where the env ends a run at the goal (None: EnvConfig's 0.5 m;
-    the BARN protocol uses 1 m).
+    the BARN protocol uses 1 m). ``domain_randomization`` (the env's kwarg: a preset or a dict)
+    perturbs the runs (``evaluate --perturb``); None keeps the perfect simulator.
     """
     from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
     from ros_jackal_ext.envs.wrappers import StackFrame
@@ -134,6 +136,8 @@ def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig |
     tap = Tap(backend)
     max_step = math.ceil(score.max_time_s / time_step - 1e-9)
     radius: dict[str, Any] = {} if success_radius is None else {"success_radius": success_radius}
+    if domain_randomization is not None:
+        radius["domain_randomization"] = domain_randomization
     base = MotionControlContinuousLaser(backend=tap, max_collision=2**31 - 1, max_step=max_step,
                                         time_step=time_step, task="fixed", **radius)
     env: gym.Env[np.ndarray, np.ndarray] = base

@@ -129,6 +129,8 @@ class RosBackend:
         self._edge_count = 0
         self._has_count = False
         self._self_pausing = False
+        self._drift = False  # this episode's odometry drifts (its imperfections)
+        self._jitter = 0.0  # this episode's relative period jitter
 
     # -- connection -------------------------------------------------------------------------
     def _connect(self, world: Path) -> None:
@@ -228,6 +230,9 @@ class RosBackend:
         node = self.options.node.rstrip("/")
         text = "" if scenario is None or scenario.empty else scenario.to_json()
         self._master(f"{node}/scenario", rospy.set_param, f"{node}/scenario", text)
+        imp = None if scenario is None else scenario.imperfections
+        self._drift = imp is not None and imp.odometry_drifts
+        self._jitter = 0.0 if imp is None else imp.timing.jitter
         mark = self._latest.mark()
         state = msgs.ModelState(self.options.model_name, conv.pose_msg(start), Twist(), "world")
         answer = self._call(self._set_state, "set_model_state", state)
@@ -237,7 +242,8 @@ class RosBackend:
         scan, odom = self._wait_state(mark, None, "a teleport's state")
         self._reset_ns = self._stamp_ns = conv.stamp_ns(scan.header.stamp)
         self._prev_collided, self._edge_count = False, 0
-        return Transition(self._ranges(scan), self._pose(odom), False, 0, 0.0)
+        return Transition(self._ranges(scan), self._truth(odom), False, 0, 0.0,
+                          odometry=self._odometry(odom))
 
     def step(self, v: float, w: float, dt: float) -> Transition:
         """Publish the command, unpause and wait for the state ``dt`` later (module docstring)."""
@@ -250,7 +256,8 @@ class RosBackend:
         mark = self._latest.mark()
         self._cmd_pub.publish(conv.twist_msg(v, w))  # before unpausing: the period consumes it
         self._call(self._unpause, "unpause_physics")
-        target = self._stamp_ns + round(dt * 1e9)
+        # A jittered period (imperfections) may end up to ``jitter * dt`` early.
+        target = self._stamp_ns + round(dt * (1.0 - self._jitter) * 1e9)
         scan, odom = self._wait_state(mark, target, f"the state at t={target * 1e-9:.3f} s")
         if not self._self_pausing:
             self._call(self._pause, "pause_physics")
@@ -259,9 +266,10 @@ class RosBackend:
         self._edge_count += collided and not self._prev_collided
         self._prev_collided = collided
         self._stamp_ns = conv.stamp_ns(scan.header.stamp)
-        return Transition(self._ranges(scan), self._pose(odom), collided,
+        return Transition(self._ranges(scan), self._truth(odom), collided,
                           count if self._has_count else self._edge_count,
-                          (self._stamp_ns - self._reset_ns) * 1e-9)
+                          (self._stamp_ns - self._reset_ns) * 1e-9,
+                          odometry=self._odometry(odom))
 
     def close(self) -> None:
         """Stop listening; a node this backend launched is shut down (SIGINT, then SIGKILL)."""
@@ -371,9 +379,24 @@ class RosBackend:
             msg = "expected load_world() before reset()/step(), got no connection"
             raise SimulatorError(msg, where="ros backend", field="load_world")
 
+    def _truth(self, odom: Any) -> Pose2D:
+        """The ground truth (with drifting odometry, from /gazebo/get_model_state).
+
+        With imperfections that drift the odometry, /odometry/filtered is the robot's belief.
+        """
+        if self._drift:
+            return self._model_state_pose()
+        return self._pose(odom)
+
+    def _odometry(self, odom: Any) -> Pose2D | None:
+        return conv.pose2d_from_msg(odom.pose.pose) if self._drift else None
+
     def _pose(self, odom: Any) -> Pose2D:
         if self.options.pose_source == "odometry":
             return conv.pose2d_from_msg(odom.pose.pose)
+        return self._model_state_pose()
+
+    def _model_state_pose(self) -> Pose2D:
         request = msgs.GetModelStateRequest(self.options.model_name, "world")
         answer = self._call(self._get_state, "get_model_state", request)
         if not answer.success:

@@ -35,6 +35,12 @@ Services:
     /gazebo/pause_physics, /gazebo/unpause_physics, /gazebo/reset_world (std_srvs/Empty),
     /gazebo/set_model_state, /gazebo/get_model_state (gazebo_msgs types, model "jackal"),
     ~load_world (std_srvs/Trigger; ours: loads the world named by ~world, resets to the spawn).
+Imperfections (issue 16): a teleport by /gazebo/set_model_state applies the ``imperfections`` of
+    the ``~scenario`` the ROS backend set (sim/randomization.py), exactly as the in-process
+    backend does: /front/scan then carries the noise, dropouts (+inf/NaN) and mount offset,
+    /odometry/filtered and /tf the drifting odometry (get_model_state keeps the ground truth),
+    commands pass the latency, lag and slip, and with jitter each lock-step period (and /clock)
+    lasts the jittered time. Any other teleport restores the perfect robot.
 """
 
 from __future__ import annotations
@@ -63,8 +69,10 @@ from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import msgs
 from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.imperfections import ImperfectSimulator
+from ros_jackal_ext.sim.randomization import Imperfections
 from ros_jackal_ext.sim.scenario import Scenario
-from ros_jackal_ext.sim.simulator import Simulator
+from ros_jackal_ext.sim.sdf import load_world
 
 __all__ = ["SimNode", "SimNodeConfig", "main"]
 
@@ -111,7 +119,7 @@ class SimNode:
     def __init__(self, config: SimNodeConfig) -> None:
         self.config = config
         self._cv = threading.Condition()
-        self._sims: dict[Path, Simulator] = {}
+        self._sims: dict[Path, ImperfectSimulator] = {}
         self._sim = self._make_sim(config.world)
         self._clock_offset = 0.0  # world changes keep /clock monotonic
         self._paused = not config.realtime
@@ -147,12 +155,13 @@ class SimNode:
         """Simulated seconds on /clock."""
         return self._clock_offset + self._sim.time
 
-    def _make_sim(self, world: str) -> Simulator:
+    def _make_sim(self, world: str) -> ImperfectSimulator:
         """The world's simulator, kept once built: an env cycling 16 worlds reloads none."""
         path = resolve_world(world)
         sim = self._sims.get(path)
         if sim is None:
-            sim = self._sims[path] = Simulator.from_file(path)
+            # Perfect until a teleport's scenario brings imperfections (sim/imperfections.py).
+            sim = self._sims[path] = ImperfectSimulator(load_world(path))
         rospy.set_param("~world_path", str(path))
         return sim
 
@@ -218,7 +227,7 @@ class SimNode:
         self._clock_pub.publish(clock)
         self._collision_pub.publish(Bool(bool(collided or sim.in_contact)))
         self._count_pub.publish(UInt32(sim.collision_count))
-        pose = sim.pose
+        pose = sim.odometry  # the ground truth, or the drifting odometry (domain randomization)
         self._tf.sendTransform(conv.odom_transform(pose, t))
         self._odom_pub.publish(conv.odometry_message(pose, sim.velocity, t))
         period = self.config.realtime_period if self.config.realtime else \
@@ -230,9 +239,10 @@ class SimNode:
     def _publish_world(self) -> None:
         self._world_pub.publish(conv.world_markers(self._sim.world, self.now))
 
-    def _teleport(self, pose: Pose2D) -> None:
+    def _teleport(self, pose: Pose2D, imperfections: Imperfections | None = None) -> None:
         """Move the robot at rest, forget the command, publish the new state at the same time."""
         self._sim.set_pose(pose)
+        self._sim.apply(imperfections)  # the episode's, as the in-process backend applies them
         self._cmd, self._cmd_time, self._cmd_fresh = (0.0, 0.0), -math.inf, False
         self._publish_state(collided=self._sim.in_contact)
 
@@ -285,7 +295,7 @@ class SimNode:
                                           where=f"{rospy.get_name()}/scenario")
             with self._cv:
                 self._sim.set_dynamic_obstacles(scenario.dynamic_obstacles)
-                self._teleport(conv.pose2d_from_msg(state.pose))
+                self._teleport(conv.pose2d_from_msg(state.pose), scenario.imperfections)
         except RosJackalExtError as err:
             return response(False, str(err))
         return response(True, "SetModelState: set model state done (twist zeroed)")

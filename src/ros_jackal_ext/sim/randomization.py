@@ -22,7 +22,7 @@ import dataclasses
 import difflib
 import math
 import typing
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -41,6 +41,7 @@ __all__ = [
     "TimingImperfections",
     "apply_overrides",
     "parameter_keys",
+    "parse_perturbation",
     "parse_randomization",
     "preset_doc",
 ]
@@ -376,6 +377,38 @@ def parse_randomization(value: str | Mapping[str, Any] | DomainRandomization | N
     if not flat:
         return base
     return apply_overrides(base, flat, where)
+
+
+def parse_perturbation(tokens: Sequence[str], where: str = "--perturb") -> DomainRandomization:
+    """Command-line form: ``[PRESET] [KEY=VALUE ...]``, e.g. ``realistic lidar.dropout=0.05``.
+
+    A preset name may come first; each ``KEY=VALUE`` then fixes a dotted key to a number, or to
+    a range with ``KEY=LOW,HIGH`` (drawn per episode). No tokens: no imperfection.
+
+    Raises:
+        ConfigError: an unknown preset (listing the valid ones), a token that is neither, an
+            unknown key, or a bad value (as :func:`parse_randomization`), naming it.
+    """
+    items = list(tokens)
+    base = DomainRandomization()
+    if items and "=" not in items[0]:
+        base = _from_preset(items.pop(0), where, where)
+    overrides: dict[str, Any] = {}
+    for token in items:
+        key, sep, text = token.partition("=")
+        if not sep or not key:
+            msg = (f"expected KEY=VALUE (a preset, one of {', '.join(PRESETS)}, may come "
+                   f"first), got {token!r}")
+            raise ConfigError(msg, where=where)
+        parts = [p.strip() for p in text.split(",")]
+        values: list[Any] = []
+        for part in parts:
+            try:
+                values.append(int(part) if part.lstrip("+-").isdigit() else float(part))
+            except ValueError:
+                values.append(part)  # _check names the key and the bad value
+        overrides[key.strip()] = values[0] if len(values) == 1 else values
+    return apply_overrides(base, overrides, where) if overrides else base
 
 
 def apply_overrides(base: DomainRandomization, overrides: Mapping[str, Any],

@@ -20,6 +20,7 @@ from typing import Any
 
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.sim.dynamic import DynamicObstacle
+from ros_jackal_ext.sim.randomization import Imperfections
 
 __all__ = ["Scenario"]
 
@@ -30,6 +31,9 @@ class Scenario:
 
     dynamic_obstacles: tuple[DynamicObstacle, ...] = ()
     """Moving obstacles of this episode, beside the world file's own ``<actor>``s."""
+    imperfections: Imperfections | None = None
+    """Sim-to-real imperfections of this episode (sim/randomization.py; None: a perfect robot),
+    drawn by the env's ``domain_randomization``."""
 
     @property
     def empty(self) -> bool:
@@ -83,8 +87,16 @@ def _decode_obstacles(value: Any, where: str) -> tuple[DynamicObstacle, ...]:
                  for i, item in enumerate(value))
 
 
+def _encode_imperfections(value: Imperfections | None) -> dict[str, Any] | None:
+    return None if value is None else value.to_dict()
+
+
+def _decode_imperfections(value: Any, where: str) -> Imperfections | None:
+    return None if value is None else Imperfections.from_dict(value, where)
+
 
 _CODECS: dict[str, tuple[Callable[[Any], Any], Callable[[Any, str], Any]]] = {
     "dynamic_obstacles": (_encode_obstacles, _decode_obstacles),
+    "imperfections": (_encode_imperfections, _decode_imperfections),
 }
 """Field name -> (to JSON data, from JSON data with the error location)."""
