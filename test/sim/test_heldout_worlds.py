@@ -83,6 +83,27 @@ def test_no_training_config_names_a_heldout_world_or_seed(config: Path) -> None:
         assert path.resolve() not in heldout_files, (config, name)
 
 
+@pytest.mark.parametrize("config", sorted(configs_dir().glob("*.yaml")), ids=lambda p: p.name)
+def test_no_training_config_uses_a_dynamic_test_set(config: Path) -> None:
+    """Issue 15's dynamic test sets: their world, files, seeds and exact obstacle parameters."""
+    import re
+
+    from ros_jackal_ext.envs.dynamic_obstacles import parse_dynamic_obstacles
+    from ros_jackal_ext.evaluation.dynamic_sets import CORRIDOR_SPEC, HELDOUT_SPEC
+    from ros_jackal_ext.evaluation.paths import load_paths
+
+    text = config.read_text()
+    for name in ("dynamic/corridor", "dynamic_corridor", "dynamic_heldout"):
+        assert name not in text, (config, name)
+    for tasks in ("dynamic_corridor", "dynamic_heldout"):
+        for p in load_paths(tasks).paths:
+            assert not re.search(rf"\b{p.seed}\b", text), (config, p.seed)
+    kwargs = (yaml.safe_load(text).get("env") or {}).get("kwargs") or {}
+    spec = parse_dynamic_obstacles(kwargs.get("dynamic_obstacles"))
+    assert spec not in (parse_dynamic_obstacles(CORRIDOR_SPEC),
+                        parse_dynamic_obstacles(HELDOUT_SPEC)), config
+
+
 def test_heldout_world_files_load_with_their_names() -> None:
     world = load_world(resolve_world("heldout/heldout_3"))
     assert world.name == "heldout_3"

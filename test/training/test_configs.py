@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from ros_jackal_ext.config import from_dict
@@ -52,3 +53,46 @@ def test_fast_config_keeps_the_thesis_task_and_window() -> None:
     assert (fast.td3.obs_dim, fast.td3.action_dim, fast.td3.stack_frame) == (724, 2, 1)
     assert (fast.td3.gamma, fast.td3.n_step) == (thesis.td3.gamma, thesis.td3.n_step)
     assert fast.td3 != thesis.td3  # it is a different learner
+
+
+def test_dynamic_config_is_the_fast_config_with_moving_obstacles() -> None:
+    """td3_dynamic.yaml: the fast learner on the extended task, plus env.kwargs.dynamic_obstacles,
+    whose ranges cover both dynamic test sets' parameters."""
+    from ros_jackal_ext.envs.dynamic_obstacles import parse_dynamic_obstacles
+    from ros_jackal_ext.evaluation.dynamic_sets import CORRIDOR_SPEC, HELDOUT_SPEC
+
+    fast = load_run_config(configs_dir() / "td3_extended_fast.yaml")
+    dyn = load_run_config(configs_dir() / "td3_dynamic.yaml")
+    assert (dyn.td3, dyn.training, dyn.actors) == (fast.td3, fast.training, fast.actors)
+    kwargs = dict(dyn.env.kwargs)
+    spec = parse_dynamic_obstacles(kwargs.pop("dynamic_obstacles"))
+    assert kwargs == fast.env.kwargs
+    assert (dyn.env.worlds, dyn.env.seed, dyn.env.env_id) == (fast.env.worlds, fast.env.seed,
+                                                              fast.env.env_id)
+    assert spec is not None
+    for test in (CORRIDOR_SPEC, HELDOUT_SPEC):
+        t = parse_dynamic_obstacles(test)
+        assert t is not None
+        assert spec != t
+        for key in ("count", "radius", "speed"):
+            lo, hi = getattr(spec, key)
+            assert lo <= getattr(t, key)[0] and getattr(t, key)[1] <= hi, key  # noqa: PT018
+        assert set(t.motion) <= set(spec.motion)
+
+
+def test_dynamic_config_env_runs() -> None:
+    """A few seeded episodes of the config's env: obstacles drawn in every world visited."""
+    from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
+
+    config = load_run_config(configs_dir() / "td3_dynamic.yaml")
+    env = MotionControlContinuousLaser(worlds=config.env.worlds, **config.env.kwargs)
+    rng = np.random.default_rng(0)
+    for seed in range(4):
+        env.reset(seed=seed)
+        assert 4 <= len(env.scenario.dynamic_obstacles) <= 12
+        for _ in range(30):
+            _, _, terminated, truncated, info = env.step(
+                rng.uniform(env.action_space.low, env.action_space.high).astype(np.float32))
+            assert "dynamic_collision" in info
+            if terminated or truncated:
+                break
