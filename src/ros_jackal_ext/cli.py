@@ -29,6 +29,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "ros_jackal_ext.evaluation.study_commands",  # model card/check/list, paths sample
     "ros_jackal_ext.evaluation.barn",  # the BARN Challenge protocol
     "ros_jackal_ext.evaluation.dynamic_sets",  # the dynamic test sets (issue 15)
+    "ros_jackal_ext.evaluation.robustness",  # sim-to-real imperfection sweep (issue 16)
     "ros_jackal_ext.training.commands",
     "ros_jackal_ext.training.difficulty",
 )
