@@ -7,7 +7,7 @@ catkin_python_setup()
 
 # Gazebo's model-state interface, field for field, so clients that check md5sums interoperate.
 # Debian does not package gazebo_msgs; the ROS backend prefers the real one when it is installed.
-add_message_files(DIRECTORY msg FILES ModelState.msg)
+add_message_files(DIRECTORY msg FILES ModelState.msg ModelStates.msg)
 add_service_files(DIRECTORY srv FILES SetModelState.srv GetModelState.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

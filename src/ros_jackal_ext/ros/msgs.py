@@ -1,8 +1,9 @@
 """Gazebo's model-state message and services: ``gazebo_msgs`` when installed, else ours.
 
 Debian packages no gazebo_msgs, so this package generates ``ros_jackal_ext/ModelState``,
-``SetModelState`` and ``GetModelState`` from field-for-field copies (same md5sums, so a client
-built against either talks to a server built against the other). The generated Python lives in
+``ModelStates`` (the ``/gazebo/model_states`` topic), ``SetModelState`` and ``GetModelState``
+from field-for-field copies (same md5sums, so a client built against either talks to a server
+built against the other). The generated Python lives in
 the catkin devel space; when the workspace is not sourced (``.venv/bin/ros_jackal_ext``), the
 devel space of ``catkin_ws/`` next to the package is added to this package's search path.
 """
@@ -14,7 +15,7 @@ from types import ModuleType
 
 from ros_jackal_ext.errors import RosJackalExtError
 
-__all__ = ["GetModelState", "GetModelStateRequest", "ModelState", "SetModelState",
+__all__ = ["GetModelState", "GetModelStateRequest", "ModelState", "ModelStates", "SetModelState",
            "SetModelStateRequest", "source"]
 
 
@@ -52,6 +53,7 @@ _msg, _srv, source = _load()
 """Which package the types came from: ``"gazebo_msgs"`` or ``"ros_jackal_ext"``."""
 
 ModelState = _msg.ModelState
+ModelStates = _msg.ModelStates
 SetModelState = _srv.SetModelState
 SetModelStateRequest = _srv.SetModelStateRequest
 GetModelState = _srv.GetModelState

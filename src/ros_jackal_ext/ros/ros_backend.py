@@ -41,13 +41,15 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, UInt32
 from std_srvs.srv import Empty, Trigger
 
+from ros_jackal_ext import ros_names
 from ros_jackal_ext.config import from_dict, spec
 from ros_jackal_ext.envs.backends import Transition
 from ros_jackal_ext.errors import SimulatorError
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.ros import conversions as conv
-from ros_jackal_ext.ros import msgs
+from ros_jackal_ext.ros import dynamic_ros, msgs
 from ros_jackal_ext.ros.launcher import SimLaunch, master_up, serves_sim
+from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World
 from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import load_world
@@ -88,7 +90,10 @@ class _Latest:
         self.odom: Any = None
         self.count = 0
         self.collided_since_mark = False
-        self.arrivals = {"scan": 0, "odom": 0, "collision": 0, "count": 0}
+        self.models: Any = None  # the latest /gazebo/model_states
+        self.dynamic = False  # the latest /collision_dynamic
+        self.arrivals = {"scan": 0, "odom": 0, "collision": 0, "count": 0, "models": 0,
+                         "dynamic": 0}
 
     def callback(self, topic: str) -> Callable[[Any], None]:
         def store(msg: Any) -> None:
@@ -99,6 +104,10 @@ class _Latest:
                     self.odom = msg
                 elif topic == "collision":
                     self.collided_since_mark |= bool(msg.data)
+                elif topic == "models":
+                    self.models = msg
+                elif topic == "dynamic":
+                    self.dynamic = bool(msg.data)
                 else:
                     self.count = int(msg.data)
                 self.arrivals[topic] += 1
@@ -128,6 +137,10 @@ class RosBackend:
         self._prev_collided = False
         self._edge_count = 0
         self._has_count = False
+        self._has_dynamic = False
+        self._prev_count = self._dyn_count = 0
+        self._world: World | None = None
+        self._scenario: Scenario | None = None
         self._self_pausing = False
         self._drift = False  # this episode's odometry drifts (its imperfections)
         self._jitter = 0.0  # this episode's relative period jitter
@@ -163,6 +176,13 @@ class RosBackend:
                ("/collision_count", UInt32, "count")]
         self._subs = [rospy.Subscriber(topic, kind, latest.callback(key), queue_size=50,
                                        tcp_nodelay=True) for topic, kind, key in sub]
+        # Moving obstacles (issue 15): their states and the contact kind, from our sim node.
+        self._dyn_subs = [rospy.Subscriber(topic, kind, latest.callback(key), queue_size=50,
+                                           tcp_nodelay=True)
+                          for topic, kind, key in ((ros_names.MODEL_STATES, msgs.ModelStates,
+                                                    "models"),
+                                                   (ros_names.COLLISION_DYNAMIC, Bool,
+                                                    "dynamic"))]
         self._cmd_pub = rospy.Publisher("/cmd_vel", Twist, queue_size=1, tcp_nodelay=True)
         self._pause = rospy.ServiceProxy("/gazebo/pause_physics", Empty, persistent=True)
         self._unpause = rospy.ServiceProxy("/gazebo/unpause_physics", Empty, persistent=True)
@@ -171,6 +191,7 @@ class RosBackend:
         node = opts.node.rstrip("/")
         topics = self._master("get_published_topics", rospy.get_published_topics)
         self._has_count = any(t == "/collision_count" for t, _ in topics)
+        self._has_dynamic = any(t == ros_names.COLLISION_DYNAMIC for t, _ in topics)
         self._self_pausing = self._master(f"{node}/realtime", rospy.get_param,
                                           f"{node}/realtime", True) is False
         self._node_period = self._master(f"{node}/lockstep_period", rospy.get_param,
@@ -193,6 +214,7 @@ class RosBackend:
     def _wait_for_subscribers(self) -> None:
         """Both directions must be connected before the first teleport/step publishes."""
         subs = self._subs if self._has_count else self._subs[:2]  # Gazebo: /collision on contact
+        subs = subs + (self._dyn_subs if self._has_dynamic else [])
 
         def ready() -> bool:
             return (self._cmd_pub.get_num_connections() > 0
@@ -217,6 +239,7 @@ class RosBackend:
             if not answer.success:
                 msg = f"expected the sim node to load it, got '{answer.message}'"
                 raise SimulatorError(msg, where=str(path), field="load_world")
+        self._world = self._worlds[path]
         return self._worlds[path]
 
     def reset(self, start: Pose2D, scenario: Scenario | None = None) -> Transition:
@@ -242,6 +265,8 @@ class RosBackend:
         scan, odom = self._wait_state(mark, None, "a teleport's state")
         self._reset_ns = self._stamp_ns = conv.stamp_ns(scan.header.stamp)
         self._prev_collided, self._edge_count = False, 0
+        self._prev_count, self._dyn_count = 0, 0
+        self._scenario = scenario
         return Transition(self._ranges(scan), self._truth(odom), False, 0, 0.0,
                           odometry=self._odometry(odom))
 
@@ -263,17 +288,33 @@ class RosBackend:
             self._call(self._pause, "pause_physics")
         with self._latest.cv:
             collided, count = self._latest.collided_since_mark, self._latest.count
+            dynamic = self._latest.dynamic
+        if dynamic:  # the new contact events were with a moving obstacle
+            self._dyn_count += max(0, count - self._prev_count)
+        self._prev_count = count
         self._edge_count += collided and not self._prev_collided
         self._prev_collided = collided
         self._stamp_ns = conv.stamp_ns(scan.header.stamp)
         return Transition(self._ranges(scan), self._truth(odom), collided,
                           count if self._has_count else self._edge_count,
                           (self._stamp_ns - self._reset_ns) * 1e-9,
-                          odometry=self._odometry(odom))
+                          odometry=self._odometry(odom), dynamic_collision=dynamic,
+                          dynamic_collision_count=self._dyn_count)
+
+    def dynamic_states(self) -> list[ObstacleState]:
+        """The moving obstacles now, from /gazebo/model_states ([] without any)."""
+        shapes = {o.name: o for o in (*self._world.actors, *(
+            () if self._scenario is None else self._scenario.dynamic_obstacles))} \
+            if self._world is not None else {}
+        with self._latest.cv:
+            models = self._latest.models
+        if not shapes or models is None:
+            return []
+        return dynamic_ros.obstacle_states(models, shapes)
 
     def close(self) -> None:
         """Stop listening; a node this backend launched is shut down (SIGINT, then SIGKILL)."""
-        for sub in getattr(self, "_subs", []):
+        for sub in [*getattr(self, "_subs", []), *getattr(self, "_dyn_subs", [])]:
             sub.unregister()
         for proxy in (getattr(self, "_pause", None), getattr(self, "_unpause", None)):
             if proxy is not None:
@@ -295,6 +336,8 @@ class RosBackend:
             if not (new["scan"] and new["odom"]):
                 return False
             if self._has_count and not (new["collision"] and new["count"]):  # our sim node
+                return False
+            if self._has_dynamic and not (new["models"] and new["dynamic"]):
                 return False
             if target_ns is None:
                 return True

@@ -41,6 +41,13 @@ Imperfections (issue 16): a teleport by /gazebo/set_model_state applies the ``im
     /odometry/filtered and /tf the drifting odometry (get_model_state keeps the ground truth),
     commands pass the latency, lag and slip, and with jitter each lock-step period (and /clock)
     lasts the jittered time. Any other teleport restores the perfect robot.
+Moving obstacles (issue 15): the world file's ``<actor>``s move from the start, and a teleport
+    by /gazebo/set_model_state applies the ``dynamic_obstacles`` of the ``~scenario`` (their
+    clocks restart at the teleport, as the env's reset). Each state also publishes
+    /gazebo/model_states (gazebo_msgs/ModelStates: jackal and the present obstacles, world
+    frame), /collision_dynamic (std_msgs/Bool: the latest contact was with a moving obstacle;
+    ours) and, while someone listens, ~dynamic_markers (visualization_msgs/MarkerArray);
+    /gazebo/set_model_state with an obstacle's name moves it (ros/dynamic_ros.py).
 """
 
 from __future__ import annotations
@@ -67,7 +74,7 @@ from ros_jackal_ext.config import from_dict, spec
 from ros_jackal_ext.errors import RosJackalExtError
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.ros import conversions as conv
-from ros_jackal_ext.ros import msgs
+from ros_jackal_ext.ros import dynamic_ros, msgs
 from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.imperfections import ImperfectSimulator
 from ros_jackal_ext.sim.randomization import Imperfections
@@ -139,6 +146,11 @@ class SimNode:
         self._static_tf.sendTransform(conv.laser_transform(self._sim.lidar, self.now))
         self._world_pub = rospy.Publisher("~world_markers", MarkerArray, queue_size=1, latch=True)
         self._footprint_pub = rospy.Publisher("~footprint", PolygonStamped, queue_size=1)
+        self._models_pub = rospy.Publisher(ros_names.MODEL_STATES, msgs.ModelStates,
+                                           queue_size=10)
+        self._dynamic_pub = rospy.Publisher(ros_names.COLLISION_DYNAMIC, Bool, queue_size=10)
+        self._dynamic_markers_pub = rospy.Publisher("~dynamic_markers", MarkerArray,
+                                                    queue_size=1)
         self._publish_world()
         for topic in (ros_names.CMD_VEL, ros_names.CMD_VEL_CONTROLLER):
             rospy.Subscriber(topic, Twist, self._on_cmd, queue_size=10, tcp_nodelay=True)
@@ -227,6 +239,7 @@ class SimNode:
         self._clock_pub.publish(clock)
         self._collision_pub.publish(Bool(bool(collided or sim.in_contact)))
         self._count_pub.publish(UInt32(sim.collision_count))
+        self._publish_dynamic(t)
         pose = sim.odometry  # the ground truth, or the drifting odometry (domain randomization)
         self._tf.sendTransform(conv.odom_transform(pose, t))
         self._odom_pub.publish(conv.odometry_message(pose, sim.velocity, t))
@@ -235,6 +248,17 @@ class SimNode:
         self._scan_pub.publish(conv.scan_message(sim.scan(), sim.lidar, t, period))
         if self._footprint_pub.get_num_connections():  # RViz places a polygon once, at its stamp
             self._footprint_pub.publish(conv.footprint(sim.robot, t))
+
+    def _publish_dynamic(self, t: float) -> None:
+        """/gazebo/model_states, /collision_dynamic and the moving markers (ros/dynamic_ros.py)."""
+        sim = self._sim
+        states = sim.dynamic_states()
+        heights = {o.name: o.height for o in sim.dynamic_obstacles}
+        self._models_pub.publish(dynamic_ros.model_states_message(sim.pose, sim.velocity, states,
+                                                                  heights))
+        self._dynamic_pub.publish(Bool(sim.last_contact_dynamic))
+        if states and self._dynamic_markers_pub.get_num_connections():
+            self._dynamic_markers_pub.publish(dynamic_ros.dynamic_markers(states, heights, t))
 
     def _publish_world(self) -> None:
         self._world_pub.publish(conv.world_markers(self._sim.world, self.now))
