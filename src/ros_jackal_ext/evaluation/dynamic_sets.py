@@ -29,11 +29,11 @@ from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.optimal import VisibilityGraph
 from ros_jackal_ext.evaluation.paths import PathSet, TestPath, format_paths, load_paths
 from ros_jackal_ext.paths import configs_dir, package_root
-from ros_jackal_ext.sim.geometry import Bounds, Box, World
+from ros_jackal_ext.sim.geometry import Bounds, Box, Pose2D, World
 
 __all__ = ["CORRIDOR_SEED", "CORRIDOR_SPEC", "HELDOUT_DYNAMIC_SEED", "HELDOUT_SPEC",
            "add_parser", "corridor_paths", "corridor_world", "dynamic_set_files",
-           "heldout_dynamic_paths"]
+           "heldout_dynamic_paths", "plot_tracks"]
 
 CORRIDOR_LENGTH_M, CORRIDOR_WIDTH_M, WALL_M = 24.0, 8.0, 0.2
 CORRIDOR_SPEC: dict[str, Any] = {"count": 10, "radius": [0.2, 0.4], "speed": [0.3, 1.0],
@@ -109,6 +109,56 @@ def dynamic_set_files() -> dict[Path, str]:
     }
 
 
+def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
+    """docs/images/dynamic_tracks.png: the first task of each set and its obstacles' tracks.
+
+    The robot stands at the start; each obstacle is drawn where it is after ``seconds`` (with its
+    velocity arrow) and its track since the reset dotted, as the first run ([seed, 0]) draws it.
+    """
+    import matplotlib.pyplot as plt
+
+    from ros_jackal_ext.atomic import atomic_savefig
+    from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles
+    from ros_jackal_ext.envs.env_config import EnvConfig
+    from ros_jackal_ext.paths import resolve_world
+    from ros_jackal_ext.sim.render import render_world
+    from ros_jackal_ext.sim.sdf import load_world
+    from ros_jackal_ext.sim.simulator import Simulator
+
+    tasks = [load_paths(configs_dir() / "paths" / f"{name}.yaml").paths[0]
+             for name in ("dynamic_corridor", "dynamic_heldout")]
+    fig, axes = plt.subplots(1, 2, figsize=(14, 5.2), dpi=110,
+                             gridspec_kw={"width_ratios": [2.1, 1.2]})
+    for ax, task in zip(axes, tasks, strict=True):
+        world = load_world(resolve_world(task.world))
+        start, goal = Pose2D(*task.start), Pose2D(*task.goal, 0.0)
+        spec = task.dynamic_obstacles
+        assert spec is not None and task.seed is not None
+        obstacles = draw_obstacles(spec, world, start, goal,
+                                   np.random.default_rng([task.seed, 0]),
+                                   keep_out=EnvConfig().task_clearance, horizon=seconds)
+        sim = Simulator(world)
+        sim.set_dynamic_obstacles(obstacles)
+        sim.set_pose(start)
+        tracks: dict[str, list[tuple[float, float]]] = {o.name: [] for o in obstacles}
+        for _ in range(round(seconds / 0.2)):
+            for state in sim.dynamic_states():
+                tracks[state.name].append((state.x, state.y))
+            sim.step(0.0, 0.0, 0.2)
+        render_world(world, pose=start, start=task.start[:2], goal=task.goal, ax=ax,
+                     dynamic=sim.dynamic_states(),
+                     tracks={k: np.array(v) for k, v in tracks.items()},
+                     title=f"{task.name}: {len(obstacles)} moving cylinders, {seconds:g} s")
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.85)
+        ax.title.set_fontsize(10)
+    fig.suptitle("Dynamic test sets (issue 15): first task of each, robot standing at the start; "
+                 "obstacles where they are after the tracks (dotted), velocity arrows over 1 s",
+                 fontsize=10)
+    fig.tight_layout()
+    atomic_savefig(fig, out, bbox_inches="tight")
+    plt.close(fig)
+
+
 def add_parser(subparsers: Any) -> None:
     """Register ``dynamic-sets``."""
     p = subparsers.add_parser("dynamic-sets", help="write (or --check) the dynamic test sets: "
@@ -117,6 +167,9 @@ def add_parser(subparsers: Any) -> None:
                    help="repository root to write under (default: this package's)")
     p.add_argument("--check", action="store_true",
                    help="compare the files with the generator instead of writing them")
+    p.add_argument("--figure", type=Path, default=None, metavar="PNG",
+                   help="also draw the first task of each set with its obstacles' tracks "
+                        "(docs/images/dynamic_tracks.png)")
     p.set_defaults(func=_run)
 
 
@@ -137,4 +190,7 @@ def _run(args: argparse.Namespace) -> int:
     if stale:
         msg = f"expected the generator's files, got stale ones: {', '.join(stale)}"
         raise ConfigError(msg, where="dynamic-sets --check", field="files")
+    if args.figure is not None:
+        plot_tracks(args.figure)
+        print(f"wrote {args.figure}")
     return 0
