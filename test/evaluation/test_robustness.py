@@ -164,3 +164,30 @@ def test_evaluate_perturb_bad_input(tmp_path, open_paths, tiny_policy, perturb, 
     assert code == 2
     assert re.search(pattern, capsys.readouterr().err)
     assert not (tmp_path / "x").exists()  # refused before any run
+
+
+def test_the_planner_and_its_local_goal_use_the_drifting_odometry():
+    """With drift the mapless planner plans from where the robot believes it is (as on a robot)."""
+    from ros_jackal_ext.envs.backends import SimBackend
+    from ros_jackal_ext.evaluation.planner import PlannerConfig
+    from ros_jackal_ext.evaluation.runner import make_eval_env
+    from ros_jackal_ext.evaluation.score import ScoreConfig
+
+    env, tap = make_eval_env(SimBackend(), ScoreConfig(), PlannerConfig(), 1,
+                             domain_randomization={"odometry": {"drift_xy": 0.3}})
+    wrapper = env
+    try:
+        env.reset(seed=1, options={"world": "race", "start": (2.0, -8.5, 0.0),
+                                   "goal": (8.5, -8.5, 0.0)})
+        replans = 0
+        for _ in range(30):
+            before = wrapper.planner.plan.copy()
+            env.step(np.array([0.8, 0.0], dtype=np.float32))
+            plan, last = wrapper.planner.plan, tap.last
+            if plan.shape != before.shape or not np.array_equal(plan, before):
+                replans += 1
+                assert tuple(plan[0]) == (last.odometry.x, last.odometry.y)
+                assert math.hypot(plan[0][0] - last.pose.x, plan[0][1] - last.pose.y) > 1e-3
+        assert replans >= 2
+    finally:
+        env.close()

@@ -113,9 +113,11 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
         last, planner = self.tap.last, self.planner
         assert last is not None, "observation() before reset()"
         assert planner is not None, "observation() before reset()"
-        local = planner.update(last.pose, last.scan, last.time)
-        return build_observation(self.env_config, last.scan, last.pose, local[0] - last.pose.x,
-                                 local[1] - last.pose.y, *self.tap.command)
+        # The robot's belief: its odometry when it drifts (domain randomization), as the env's.
+        pose = last.odometry if last.odometry is not None else last.pose
+        local = planner.update(pose, last.scan, last.time)
+        return build_observation(self.env_config, last.scan, pose, local[0] - pose.x,
+                                 local[1] - pose.y, *self.tap.command)
 
 
 def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,
