@@ -118,7 +118,7 @@ def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
     import matplotlib.pyplot as plt
 
     from ros_jackal_ext.atomic import atomic_savefig
-    from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles
+    from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
     from ros_jackal_ext.envs.env_config import EnvConfig
     from ros_jackal_ext.paths import resolve_world
     from ros_jackal_ext.sim.render import render_world
@@ -132,10 +132,11 @@ def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
     for ax, task in zip(axes, tasks, strict=True):
         world = load_world(resolve_world(task.world))
         start, goal = Pose2D(*task.start), Pose2D(*task.goal, 0.0)
-        spec = task.dynamic_obstacles
-        assert spec is not None and task.seed is not None
-        obstacles = draw_obstacles(spec, world, start, goal,
-                                   np.random.default_rng([task.seed, 0]),
+        spec = parse_dynamic_obstacles(task.dynamic_obstacles)
+        if spec is None or task.seed is None:
+            msg = "expected a seeded task with moving obstacles, got none"
+            raise ConfigError(msg, where=task.name, field="dynamic_obstacles")
+        obstacles = draw_obstacles(spec, world, start, goal, np.random.default_rng([task.seed, 0]),
                                    keep_out=EnvConfig().task_clearance, horizon=seconds)
         sim = Simulator(world)
         sim.set_dynamic_obstacles(obstacles)
