@@ -45,7 +45,8 @@ class Transition(NamedTuple):
     """What a backend reports after a reset or a step."""
 
     scan: np.ndarray
-    """float32 (720,) ranges in metres, inf-free (misses read range_max)."""
+    """float32 (720,) ranges in metres; misses read range_max. Inf-free unless the episode's
+    imperfections drop beams (+inf, or NaN), as a real driver does."""
     pose: Pose2D
     """Ground truth, world frame."""
     collided: bool
