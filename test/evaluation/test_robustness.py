@@ -90,6 +90,11 @@ def test_robustness_sweep_end_to_end(tmp_path, open_paths, goto_policy, tiny_pol
     text = (out / "robustness.md").read_text()
     assert "## odometry.drift_xy" in text
     assert "| odometry.drift_xy | 0.3 |" in text  # where goto breaks
+    assert "| goto | 100.0 % | " in text  # success kept under the presets
+    # The random actor against goto: wholly below at the clean level, overlapping where goto
+    # fails too (6 runs: 0 of 6 and 0 of 6 overlap).
+    assert "| lidar.dropout | 0 | below (0 vs 100 %) |" in text
+    assert "| odometry.drift_xy | 0.3 | " in text.split("## Against goto")[1]
     with Image.open(out / "robustness.png") as image:
         assert image.size[0] > 800
         assert image.size[1] > 300

@@ -326,7 +326,77 @@ def _markdown(table: Sequence[dict[str, str]], models: Sequence[str], meta: dict
                       if float(r["success"]) < BREAK_FRACTION * clean]
             cells.append(broken[0] if broken else "not within the sweep")
         lines.append(f"| {parameter} | " + " | ".join(cells) + " |")
+    lines += ["", *_retention(table, models), *_versus(table, models)]
     return "\n".join(lines) + "\n"
+
+
+def _cell(table: Sequence[dict[str, str]], model: str, parameter: str, level: str
+          ) -> dict[str, str] | None:
+    hit = [r for r in table if (r["model"], r["parameter"], r["level"]) == (model, parameter,
+                                                                           level)]
+    return hit[0] if hit else None
+
+
+def _retention(table: Sequence[dict[str, str]], models: Sequence[str]) -> list[str]:
+    """Each model's success under each preset as a share of its own clean success."""
+    presets = [r["level"] for r in table if r["parameter"] == PRESET_PARAMETER
+               and r["model"] == models[0] and r["level"] != "none"]
+    if not presets:
+        return []
+    lines = ["## Success kept under each preset (share of the model's clean success)", "",
+             "| model | clean | " + " | ".join(presets) + " |",
+             "|---" * (2 + len(presets)) + "|"]
+    for m in models:
+        clean = _cell(table, m, PRESET_PARAMETER, "none")
+        base = float(clean["success"]) if clean else math.nan
+        cells = []
+        for name in presets:
+            row = _cell(table, m, PRESET_PARAMETER, name)
+            value = float(row["success"]) if row else math.nan
+            kept = f"{100 * value / base:.1f} %" if base > 0 else "-"
+            cells.append(f"{100 * value:.1f} % ({kept})")
+        lines.append(f"| {m} | {100 * base:.1f} % | " + " | ".join(cells) + " |")
+    return [*lines, ""]
+
+
+def _versus(table: Sequence[dict[str, str]], models: Sequence[str]) -> list[str]:
+    """Every other model against the first, cell by cell: below, overlap or above (95 % CIs).
+
+    "below" means the model's interval lies wholly under the first model's; overlapping
+    intervals count as "overlap" (issue 16's rule for "not below").
+    """
+    if len(models) < 2:
+        return []
+    first, others = models[0], models[1:]
+    lines = [f"## Against {first} (95 % intervals: below, overlap or above)", "",
+             "| parameter | level | " + " | ".join(others) + " |",
+             "|---" * (2 + len(others)) + "|"]
+    below = dict.fromkeys(others, 0)
+    for parameter in _parameters(table):
+        levels = dict.fromkeys(r["level"] for r in table if r["parameter"] == parameter)
+        for level in levels:
+            ref = _cell(table, first, parameter, level)
+            if ref is None:
+                continue
+            cells = []
+            for m in others:
+                row = _cell(table, m, parameter, level)
+                if row is None:
+                    cells.append("")
+                    continue
+                if float(row["ci_hi"]) < float(ref["ci_lo"]):
+                    verdict = "below"
+                    below[m] += 1
+                elif float(row["ci_lo"]) > float(ref["ci_hi"]):
+                    verdict = "above"
+                else:
+                    verdict = "overlap"
+                cells.append(f"{verdict} ({100 * float(row['success']):.0f} vs "
+                             f"{100 * float(ref['success']):.0f} %)")
+            lines.append(f"| {parameter} | {level} | " + " | ".join(cells) + " |")
+    lines += ["", "Cells below " + first + ": " + ", ".join(f"{m} {n}" for m, n in
+                                                         below.items()), ""]
+    return lines
 
 
 def _plot(path: Path, table: Sequence[dict[str, str]], models: Sequence[str]) -> None:
