@@ -299,6 +299,7 @@ class DynamicField:
         self.cylinders = np.zeros((n_sc + n_dc, compiled.cylinders.shape[1]))
         self.cylinders[:n_sc] = compiled.cylinders
         self._n_sb, self._n_sc = n_sb, n_sc
+        self._dboxes, self._dcyls = self.boxes[n_sb:], self.cylinders[n_sc:]  # the moving rows
         self._bounds = np.array([bounds.x_min, bounds.y_min, bounds.x_max, bounds.y_max])
         n = len(self.obstacles)
         self._near_b = np.zeros((n, max(1, n_sb)), dtype=np.int64)
@@ -306,7 +307,6 @@ class DynamicField:
         self._near_n = np.zeros((n, 2), dtype=np.int64)
         self._box_ids = np.empty(n_sb, dtype=np.int64)
         self._cyl_ids = np.empty(n_sc, dtype=np.int64)
-        self._out = np.zeros(4)  # kernel results: collided, new, new dynamic, last kind
         self.time = 0.0
         self.last_contact_dynamic = False
         self.dynamic_contacts = 0
@@ -322,8 +322,8 @@ class DynamicField:
         _move(self._st, self._wps, self._wins, self._rng, 0.0, 0.0, self._bounds,
               self.compiled.boxes, self.compiled.cylinders, self._near_b, self._near_c,
               self._near_n, robot_state[0], robot_state[1], robot_state[2], params,
-              self.boxes[self._n_sb:], self.cylinders[self._n_sc:])
-        _write_rows(self._st, self.boxes[self._n_sb:], self.cylinders[self._n_sc:])
+              self._dboxes, self._dcyls)
+        _write_rows(self._st, self._dboxes, self._dcyls)
 
     def separation(self, x: float, y: float, yaw: float, params: np.ndarray) -> float:
         """Smallest signed separation of the footprint at (x, y, yaw) to a present obstacle."""
@@ -333,17 +333,15 @@ class DynamicField:
                 h: float, params: np.ndarray) -> tuple[bool, int]:
         """One simulator step with moving obstacles (see ``simulator.advance`` for the robot)."""
         c = self.compiled
-        _advance_dynamic(state, v_target, w_target, n_sub, h, params, c.boxes, c.box_radii,
-                         c.cylinders, self._box_ids, self._cyl_ids, self._st, self._wps,
-                         self._wins, self._rng, self.time, self._bounds, self._near_b,
-                         self._near_c, self._near_n, self.boxes[self._n_sb:],
-                         self.cylinders[self._n_sc:], self._out)
+        collided, new, new_dyn, kind = _advance_dynamic(
+            state, v_target, w_target, n_sub, h, params, c.boxes, c.box_radii, c.cylinders,
+            self._box_ids, self._cyl_ids, self._st, self._wps, self._wins, self._rng, self.time,
+            self._bounds, self._near_b, self._near_c, self._near_n, self._dboxes, self._dcyls)
         self.time += n_sub * h
-        collided, new, new_dyn, kind = (float(v) for v in self._out)
-        if kind >= 0.0:
-            self.last_contact_dynamic = kind > 0.5
-        self.dynamic_contacts += int(new_dyn)
-        return collided > 0.5, int(new)
+        if kind >= 0:
+            self.last_contact_dynamic = kind > 0
+        self.dynamic_contacts += new_dyn
+        return collided, new
 
     def states(self) -> list[ObstacleState]:
         """Every obstacle's pose, velocity and presence now."""
@@ -372,8 +370,8 @@ class DynamicField:
         _move(self._st, self._wps, self._wins, self._rng, self.time, 0.0, self._bounds,
               self.compiled.boxes, self.compiled.cylinders, self._near_b, self._near_c,
               self._near_n, robot_state[0], robot_state[1], robot_state[2], params,
-              self.boxes[self._n_sb:], self.cylinders[self._n_sc:], False)
-        _write_rows(self._st, self.boxes[self._n_sb:], self.cylinders[self._n_sc:])
+              self._dboxes, self._dcyls, False)
+        _write_rows(self._st, self._dboxes, self._dcyls)
 
 
 # -- kernels ------------------------------------------------------------------------------------
@@ -673,8 +671,8 @@ def _advance_dynamic(state: np.ndarray, v_target: float, w_target: float, n_sub:
                      cylinders: np.ndarray, box_ids: np.ndarray, cyl_ids: np.ndarray,
                      st: np.ndarray, wps: np.ndarray, wins: np.ndarray, rng: np.ndarray,
                      t0: float, bounds: np.ndarray, near_b: np.ndarray, near_c: np.ndarray,
-                     near_n: np.ndarray, dboxes: np.ndarray, dcyls: np.ndarray,
-                     out: np.ndarray) -> None:
+                     near_n: np.ndarray, dboxes: np.ndarray, dcyls: np.ndarray
+                     ) -> tuple[bool, int, int, int]:
     """``simulator.advance`` with the obstacles moved first in every sub-step.
 
     The robot's rule is the static one against static + present dynamic shapes: a move that
@@ -683,8 +681,8 @@ def _advance_dynamic(state: np.ndarray, v_target: float, w_target: float, n_sub:
     that lets free sub-steps skip the check shrinks by the robot's travel and by the farthest
     any obstacle moved; an appearance drops it.
 
-    ``out`` receives (collided, new contacts, new contacts with a dynamic obstacle, kind of the
-    last contact: -1 none this step, 0 static, 1 dynamic).
+    Returns (collided, new contacts, new contacts with a dynamic obstacle, kind of the last
+    contact: -1 none this step, 0 static, 1 dynamic).
     """
     x, y, yaw, v, w = state[0], state[1], state[2], state[3], state[4]
     touching = state[5] != 0.0
@@ -695,7 +693,7 @@ def _advance_dynamic(state: np.ndarray, v_target: float, w_target: float, n_sub:
     s_sep, d_sep = _seps(x, y, yaw, params, boxes, cylinders, box_ids, nb, cyl_ids, nc, st)
     sep = min(s_sep, d_sep)
     budget = sep - skin
-    collided, new_contacts, new_dynamic, kind = False, 0, 0, -1.0
+    collided, new_contacts, new_dynamic, kind = False, 0, 0, -1
     for k in range(n_sub):
         moved, appeared = _move(st, wps, wins, rng, t0 + (k + 1) * h, h, bounds, boxes,
                                 cylinders, near_b, near_c, near_n, x, y, yaw, params, dboxes,
@@ -743,11 +741,9 @@ def _advance_dynamic(state: np.ndarray, v_target: float, w_target: float, n_sub:
             collided = True
             if not touching:
                 new_contacts += 1
-                kind = 1.0 if d_sep <= s_sep else 0.0
-                if kind > 0.5:
-                    new_dynamic += 1
+                kind = 1 if d_sep <= s_sep else 0
+                new_dynamic += kind
         touching = now
     state[0], state[1], state[2] = x, y, (yaw + math.pi) % (2.0 * math.pi) - math.pi
     state[3], state[4], state[5] = v, w, 1.0 if touching else 0.0
-    out[0] = 1.0 if collided else 0.0
-    out[1], out[2], out[3] = float(new_contacts), float(new_dynamic), kind
+    return collided, new_contacts, new_dynamic, kind
