@@ -11,6 +11,8 @@
   <arg name="x" default="0"/>
   <arg name="y" default="0"/>
   <arg name="yaw" default="0"/>
+  <arg name="domain_randomization" default=""
+       doc="rehearse against a noisy robot: a preset (e.g. realistic) and/or KEY=VALUE pairs"/>
   <include file="$(find ros_jackal_ext)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="rviz" value="false"/>
@@ -18,6 +20,7 @@
     <arg name="x" value="$(arg x)"/>
     <arg name="y" value="$(arg y)"/>
     <arg name="yaw" value="$(arg yaw)"/>
+    <arg name="domain_randomization" value="$(arg domain_randomization)"/>
   </include>
   <include file="$(find ros_jackal_ext)/launch/policy.launch">
     <arg name="model" value="$(arg model)"/>

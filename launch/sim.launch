@@ -16,6 +16,9 @@
   <arg name="x" default="0"/>
   <arg name="y" default="0"/>
   <arg name="yaw" default="0"/>
+  <arg name="domain_randomization" default=""
+       doc="rehearsal imperfections: a preset (mild, realistic, harsh) and/or KEY=VALUE pairs as evaluate --perturb"/>
+  <arg name="randomization_seed" default="0" doc="seed of the rehearsal imperfections"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="ros_jackal_ext" type="sim_node" name="sim_node" output="screen" required="true">
@@ -25,6 +28,8 @@
     <param name="spawn_x" value="$(arg x)"/>
     <param name="spawn_y" value="$(arg y)"/>
     <param name="spawn_yaw" value="$(arg yaw)"/>
+    <param name="domain_randomization" type="str" value="$(arg domain_randomization)"/>
+    <param name="randomization_seed" value="$(arg randomization_seed)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find ros_jackal_ext)/launch/jackal.rviz"/>

@@ -20,6 +20,9 @@ Parameters (read once at start into :class:`SimNodeConfig`):
     ~realtime (bool, true), ~realtime_period (float, 0.02 s), ~lockstep_period (float, 0.2 s),
     ~cmd_timeout (float, 0.25 s sim time), ~cmd_wait (float, 1.0 s wall),
     ~spawn_x, ~spawn_y, ~spawn_yaw (float, 0 m, 0 m, 0 rad): where reset_world puts the robot.
+    ~domain_randomization (str, ""), ~randomization_seed (int, 0): rehearsal imperfections (a
+    preset and/or KEY=VALUE pairs, as ``evaluate --perturb``) drawn at start, reset_world and
+    load_world, for trying a policy against a noisy robot in real time.
 Publishers:
     /front/scan (sensor_msgs/LaserScan), /odometry/filtered (nav_msgs/Odometry, odom ->
     base_link, twist in base_link), /tf (odom -> base_link), /tf_static (base_link ->
@@ -59,6 +62,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import rospy
 import tf2_ros
 from geometry_msgs.msg import PolygonStamped, Twist
@@ -77,7 +81,7 @@ from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import dynamic_ros, msgs
 from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.imperfections import ImperfectSimulator
-from ros_jackal_ext.sim.randomization import Imperfections
+from ros_jackal_ext.sim.randomization import Imperfections, parse_perturbation
 from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import load_world
 
@@ -103,6 +107,13 @@ class SimNodeConfig:
     spawn_x: float = spec(0.0, doc="reset_world position x (m)")
     spawn_y: float = spec(0.0, doc="reset_world position y (m)")
     spawn_yaw: float = spec(0.0, doc="reset_world heading (rad)")
+    domain_randomization: str = spec(
+        "", doc="rehearsal imperfections: a preset and/or KEY=VALUE pairs as evaluate "
+        "--perturb, drawn at start, reset_world and load_world ('' for none)")
+    """For a real-time rehearsal of a deployment (``bringup.launch domain_randomization:=
+    realistic``). Lock-step episodes of the ROS backend take theirs from ``~scenario`` instead;
+    in real time the step models count 0.02 s ticks (latency, jitter, scan_every)."""
+    randomization_seed: int = spec(0, doc="seed of the rehearsal draws", low=0)
 
     @property
     def spawn(self) -> Pose2D:
@@ -134,7 +145,11 @@ class SimNode:
         self._cmd = (0.0, 0.0)
         self._cmd_time = -math.inf
         self._cmd_fresh = False
+        self._rehearsal = parse_perturbation(config.domain_randomization.split(),
+                                             where=f"{rospy.get_name()}/domain_randomization")
+        self._rehearsal_rng = np.random.default_rng(config.randomization_seed)
         self._sim.set_pose(config.spawn)
+        self._sim.apply(self._rehearsal_draw())
 
         self._scan_pub = rospy.Publisher(ros_names.SCAN, LaserScan, queue_size=10)
         self._odom_pub = rospy.Publisher(ros_names.ODOM, Odometry, queue_size=10)
@@ -270,6 +285,12 @@ class SimNode:
         self._cmd, self._cmd_time, self._cmd_fresh = (0.0, 0.0), -math.inf, False
         self._publish_state(collided=self._sim.in_contact)
 
+    def _rehearsal_draw(self) -> Imperfections | None:
+        """The next rehearsal imperfections (``~domain_randomization``), None without any."""
+        if not self._rehearsal.enabled:
+            return None
+        return self._rehearsal.draw(self._rehearsal_rng)
+
     def _wake(self) -> None:
         with self._cv:
             self._cv.notify_all()
@@ -295,7 +316,7 @@ class SimNode:
 
     def _on_reset_world(self, _req: object) -> EmptyResponse:
         with self._cv:
-            self._teleport(self.config.spawn)
+            self._teleport(self.config.spawn, self._rehearsal_draw())
         return EmptyResponse()
 
     def _on_set_model_state(self, req: msgs.SetModelStateRequest) -> object:
@@ -349,7 +370,7 @@ class SimNode:
                 self._sim = self._make_sim(world)
                 self._clock_offset = offset - self._sim.time
                 self._publish_world()
-                self._teleport(self.config.spawn)
+                self._teleport(self.config.spawn, self._rehearsal_draw())
         except RosJackalExtError as err:
             return TriggerResponse(False, str(err))
         return TriggerResponse(True, str(rospy.get_param("~world_path")))
