@@ -4,9 +4,10 @@
 # lag, acceleration limits, yaw-rate slip and period jitter from the `realistic` preset
 # (sim/randomization.py; values and sources in docs/deploy.md), from the episode's reset seed.
 # Run it with:  ros_jackal_ext train --config configs/td3_extended_dr.yaml --seed 1
-# (seeds 1, 2, 3 for the issue's >= 3 seeds). The perturbed simulator costs about 4x the clean
-# one per env step (0.1 ms instead of 0.03 ms; the learner and the actors' policy calls are
-# unchanged). Evaluate with `evaluate --perturb realistic` and `robustness` (docs/evaluation.md).
+# (seeds 1, 2, 3 for the issue's >= 3 seeds). The perturbed simulator costs 2-4x the clean one
+# per env step (about 0.1-0.25 ms instead of 0.03-0.1 ms on a loaded 2-core machine; the learner
+# and the actors' policy calls are unchanged). Evaluate with `evaluate --perturb realistic` and
+# `robustness` (docs/evaluation.md).
 env:
   env_id: ros_jackal_ext/MotionControlContinuousLaser-v0
   seed: 14                      # world order and episode resets (with actor id and episode)

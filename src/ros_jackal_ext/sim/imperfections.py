@@ -29,6 +29,7 @@ import math
 from collections import deque
 
 import numpy as np
+from numba import njit
 
 from ros_jackal_ext.sim.geometry import Pose2D, wrap_angle
 from ros_jackal_ext.sim.lidar import cast, sensor_pose
@@ -201,23 +202,38 @@ def noisy_ranges(ranges: np.ndarray, imp: Imperfections, base_std: float, range_
     (NaN for the share ``dropout_nan`` of them).
     """
     lid = imp.lidar
-    out = np.array(ranges, dtype=np.float64)
-    n = out.shape[0]
+    n = ranges.shape[0]
     constant = math.hypot(base_std, lid.noise_std)
-    if constant > 0.0 or lid.noise_range > 0.0:
-        hits = out < range_max
-        sigma = constant + lid.noise_range * out
-        noisy = np.clip(out + rng.standard_normal(n) * sigma, range_min, range_max)
-        out = np.where(hits, noisy, out)
-    if lid.spurious > 0.0:
-        pick = rng.random(n) < lid.spurious
-        reach = np.minimum(out, lid.spurious_range)
-        short = range_min + rng.random(n) * np.maximum(reach - range_min, 0.0)
-        out = np.where(pick, np.minimum(short, out), out)
-    scan = out.astype(np.float32)
-    if lid.dropout > 0.0:
-        drop = rng.random(n) < lid.dropout
-        scan[drop] = np.inf
-        if lid.dropout_nan > 0.0:
-            scan[drop & (rng.random(n) < lid.dropout_nan)] = np.nan
-    return scan
+    # One array of draws per kind, drawn only when that model is on, in this fixed order.
+    noisy = constant > 0.0 or lid.noise_range > 0.0
+    normals = rng.standard_normal((n,)) if noisy else _EMPTY
+    uniforms = rng.random((4 * n,)) if (lid.spurious > 0.0 or lid.dropout > 0.0) else _EMPTY
+    out = np.empty(n, dtype=np.float32)
+    _corrupt(np.asarray(ranges, dtype=np.float64), normals, uniforms, noisy, constant,
+             lid.noise_range, lid.spurious, lid.spurious_range, lid.dropout, lid.dropout_nan,
+             range_min, range_max, out)
+    return out
+
+
+_EMPTY = np.empty(0, dtype=np.float64)
+
+
+@njit(cache=True)
+def _corrupt(ranges: np.ndarray, normals: np.ndarray, uniforms: np.ndarray, noisy: bool,
+             constant: float, proportional: float, spurious: float, spurious_range: float,
+             dropout: float, dropout_nan: float, range_min: float, range_max: float,
+             out: np.ndarray) -> None:
+    # One pass per beam over the draws noisy_ranges made: uniforms[0:n] pick spurious beams,
+    # [n:2n] place them, [2n:3n] pick dropouts, [3n:4n] make a dropout NaN.
+    n = ranges.shape[0]
+    for i in range(n):
+        r = ranges[i]
+        if noisy and r < range_max:  # misses stay exactly range_max
+            r = min(max(r + normals[i] * (constant + proportional * r), range_min), range_max)
+        if spurious > 0.0 and uniforms[i] < spurious:
+            reach = min(r, spurious_range)
+            r = min(range_min + uniforms[n + i] * max(reach - range_min, 0.0), r)
+        out[i] = r
+        if dropout > 0.0 and uniforms[2 * n + i] < dropout:
+            out[i] = math.nan if dropout_nan > 0.0 and uniforms[3 * n + i] < dropout_nan \
+                else math.inf
