@@ -74,7 +74,8 @@ class ImperfectSimulator(Simulator):
         scale = 1.0 if imperfections is None else imperfections.actuation.accel_scale
         self._params[2] = self.robot.max_accel_v * scale
         self._params[3] = self.robot.max_accel_w * scale
-        self._noise = np.random.default_rng(0 if imperfections is None else imperfections.seed)
+        if imperfections is not None:
+            self._noise = np.random.default_rng(imperfections.seed)
         self._restart()
 
     @property
