@@ -367,6 +367,7 @@ class DynamicField:
         r[_X], r[_Y], r[_YAW] = pose.x, pose.y, wrap_angle(pose.yaw)
         r[_C], r[_S] = math.cos(r[_YAW]), math.sin(r[_YAW])
         r[_PRESENT] = 0.0  # re-appears through the spawn rule: never onto the robot
+        r[_CLEAR] = -1.0  # list the static shapes near its new place before it moves on
         _move(self._st, self._wps, self._wins, self._rng, self.time, 0.0, self._bounds,
               self.compiled.boxes, self.compiled.cylinders, self._near_b, self._near_c,
               self._near_n, robot_state[0], robot_state[1], robot_state[2], params,

@@ -110,7 +110,17 @@ def _render(args: argparse.Namespace) -> int:
         scan = ScanView.from_lidar(sim.scan(), sim.lidar)
     title = world.name if pose is None else (
         f"{world.name}  pose ({pose.x:.2f}, {pose.y:.2f}, {math.degrees(pose.yaw):.0f} deg)")
-    render_world(world, args.output, pose=pose, scan=scan, title=title)
+    # The world's <actor>s at their first waypoint, their trajectories dotted (sim/dynamic.py).
+    import numpy as np
+
+    from ros_jackal_ext.sim.dynamic import ObstacleState
+
+    starts = [(a, a.start_pose()) for a in world.actors]
+    actors = [ObstacleState(a.name, p.x, p.y, p.yaw, 0.0, 0.0, True, a.shape, a.radius,
+                            a.size_x, a.size_y) for a, p in starts]
+    tracks = {a.name: np.array([w[1:3] for w in a.waypoints]) for a in world.actors}
+    render_world(world, args.output, pose=pose, scan=scan, title=title, dynamic=actors,
+                 tracks=tracks)
     print(args.output)
     return 0
 
