@@ -398,3 +398,19 @@ def test_bad_obstacles_are_errors_naming_the_field(kwargs, field):
 def test_duplicate_names_are_an_error():
     with pytest.raises(ConfigError, match="twice"):
         Simulator(empty()).set_dynamic_obstacles([DynamicObstacle("a"), DynamicObstacle("a")])
+
+
+def test_a_teleported_obstacle_still_bounces_off_the_static_shapes_near_its_new_place():
+    static = World("p", cylinders=(Cylinder("p", 3.0, 3.0, 0.5),), bounds=BIG)
+    ob = DynamicObstacle("b", radius=0.3, motion="bounce", x=-5.0, y=-5.0, speed=1.0,
+                         heading=math.pi / 4)
+    sim = Simulator(static)
+    sim.set_dynamic_obstacles([ob])
+    sim.set_pose(Pose2D(8.0, -8.0, 0.0))
+    sim.step(0.0, 0.0, 0.2)  # far from the pillar: a large unchecked clearance
+    sim.move_dynamic_obstacle("b", Pose2D(2.0, 2.0, 0.0))  # 0.61 m from it, heading at it
+    for _ in range(10):
+        sim.step(0.0, 0.0, 0.2)
+        s = state(sim, "b")
+        assert math.hypot(s.x - 3.0, s.y - 3.0) >= 0.8 - 1e-9
+    assert state(sim, "b").vx < 0  # it bounced back
