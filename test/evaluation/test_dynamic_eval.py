@@ -69,6 +69,8 @@ def test_results_split_the_collisions_and_runs_are_seeded(recorded, tmp_path, ti
         assert int(row["collisions_static"]) + int(row["collisions_dynamic"]) == \
             int(row["collisions"])
     assert sum(int(r["collisions_dynamic"]) for r in rows) > 0  # fast crowds do hit it
+    markdown = (root / "live" / "results.md").read_text()
+    assert "| Average Collisions, moving obstacles | " in markdown
     for r in records:  # every moving obstacle has a track (figures), and it moved
         assert r.tracks
         assert all(np.ptp(xy, axis=0).max() > 0.1 for xy in r.tracks.values())

@@ -165,6 +165,13 @@ def results_markdown(rows: Sequence[Row], title: str, settings: str) -> str:
     for key, (mean, sd) in summary(rows).items():
         cell = success_with_ci(rows) if key == "success" else _mean_sd(mean, sd)  # Wilson CI
         lines.append(f"| {_SUMMARY_LABELS[key]} | {cell} |")
+    if rows and all(key in rows[0] for key in DYNAMIC_COLUMNS):  # runs with moving obstacles
+        for key, label in zip(DYNAMIC_COLUMNS, ("Average Collisions, static obstacles",
+                                                "Average Collisions, moving obstacles"),
+                              strict=True):
+            values = np.array([float(r[key]) for r in rows])
+            sd = float(values.std(ddof=1)) if len(values) > 1 else math.nan
+            lines.append(f"| {label} | {_mean_sd(float(values.mean()), sd)} |")
     if multi:
         lines += ["", "## Per path (mean ± SD over runs)", "",
                   "| Path | Time (s) | Distance (m) | Collisions | Metric (%) | Success |",
