@@ -516,9 +516,9 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
     """
     from ros_jackal_ext.envs.backends import make_backend
+    from ros_jackal_ext.evaluation.dwa import load_driver
     from ros_jackal_ext.evaluation.planner import PlannerConfig
     from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path
-    from ros_jackal_ext.rl_algos.serialize import load_policy
 
     if settings.runs < 1:
         msg = f"expected an integer >= 1, got {settings.runs}"
@@ -528,7 +528,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
         raise ConfigError(msg, where="barn", field="--planner")
     ids = parse_ids(settings.ids) if settings.ids is not None else None
     worlds = load_barn_worlds(settings.worlds, ids)
-    policy = load_policy(settings.model)  # a bad model fails before OUT is touched
+    policy = load_driver(settings.model)  # a bad model fails before OUT is touched
     journal, done = _open_journal(settings, worlds)
     todo = [(w, run) for w in worlds for run in range(settings.runs) if (w.idx, run) not in done]
     if settings.record_bags is not None:  # fail before driving, not after the first worlds

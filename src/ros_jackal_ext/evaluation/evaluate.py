@@ -55,7 +55,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     """
     from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.rl_algos.serialize import load_policy
+    from ros_jackal_ext.evaluation.dwa import load_driver
 
     if settings.planner not in ("none", "global"):
         msg = f"expected 'none' or 'global', got {settings.planner!r}"
@@ -73,7 +73,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                 if bag.exists() or bag.with_name(bag.name + ".active").exists():
                     msg = "refusing to overwrite an existing bag; choose another directory"
                     raise ConfigError(msg, where=bag, field="--record-bags")
-    policy = load_policy(settings.model)
+    policy = load_driver(settings.model)
     backend = make_backend(settings.backend)
     env, tap = make_eval_env(backend, score, planner,
                              policy.sizes.stack_frame,

@@ -118,8 +118,8 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     """
     from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.envs.env_config import EnvConfig
+    from ros_jackal_ext.evaluation.dwa import load_driver
     from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
-    from ros_jackal_ext.rl_algos.serialize import load_policy
 
     if not settings.models:
         msg = "expected at least one --model, got none"
@@ -130,7 +130,7 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     cells = _cells(settings)
     score = preset(settings.score_preset)
     path_set = load_paths(settings.paths)
-    policies = {_label(m, settings.models): load_policy(m) for m in settings.models}
+    policies = {_label(m, settings.models): load_driver(m) for m in settings.models}
     success_radius = EnvConfig().success_radius
     backend = make_backend(settings.backend)
     out = Path(settings.out)

@@ -70,8 +70,11 @@ def field_count(world: World) -> int:
 
 def _grid(rng: np.random.Generator, spec: BarnSpec, rows: int = GRID,
           side_walls: bool = False) -> np.ndarray:
-    """The automaton's field; ``side_walls`` keeps the first and last column occupied throughout
-    (the challenge's fields: walls that clusters grow from, 36 % of the next column occupied)."""
+    """The automaton's field.
+
+    ``side_walls`` keeps the first and last column occupied throughout, as in the challenge's
+    fields: walls that clusters grow from (36 % of the next column is occupied there).
+    """
     grid = rng.random((rows, GRID)) < rng.uniform(*spec.fill)
     grid[:, [0, -1]] |= side_walls
     kernel = np.ones((3, 3), dtype=int)

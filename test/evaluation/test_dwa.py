@@ -1,0 +1,70 @@
+"""The DWA baseline: its window and objective on hand-made scans, and closed-loop driving."""
+
+import math
+
+import numpy as np
+import pytest
+
+from ros_jackal_ext.envs.backends import SimBackend
+from ros_jackal_ext.envs.env_config import EnvConfig
+from ros_jackal_ext.envs.observation import build_observation
+from ros_jackal_ext.evaluation.dwa import DwaPolicy, load_driver
+from ros_jackal_ext.evaluation.paths import load_paths
+from ros_jackal_ext.evaluation.planner import PlannerConfig
+from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
+from ros_jackal_ext.evaluation.score import ScoreConfig
+from ros_jackal_ext.rl_algos.serialize import Policy
+from ros_jackal_ext.sim.geometry import Box, Pose2D, World
+from ros_jackal_ext.sim.simulator import Simulator
+
+CONFIG = EnvConfig()
+
+
+def _obs(world: World, pose: Pose2D, goal: tuple[float, float], v: float = 0.0,
+         w: float = 0.0) -> tuple[np.ndarray, Simulator]:
+    sim = Simulator(world)
+    sim.set_pose(pose)
+    obs = build_observation(CONFIG, sim.scan(), pose, goal[0] - pose.x, goal[1] - pose.y, v, w)
+    return obs, sim
+
+
+def test_open_space_drives_straight_at_the_goal_at_full_speed():
+    obs, _ = _obs(World("empty"), Pose2D(0.0, 0.0, 0.0), (6.0, 0.0))
+    v, w = DwaPolicy()(obs)
+    assert v == pytest.approx(CONFIG.max_v)
+    assert abs(w) < 0.35  # the w grid's nearest sample to 0
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_turns_towards_a_goal_beside_it(side):
+    obs, _ = _obs(World("empty"), Pose2D(0.0, 0.0, 0.0), (0.5, 4.0 * side))
+    _, w = DwaPolicy()(obs)
+    assert w * side > 1.0
+
+
+def test_never_commands_into_a_wall_ahead():
+    wall = World("wall", boxes=(Box("wall", 1.2, 0.0, 0.0, 0.2, 6.0),))
+    pose = Pose2D(0.0, 0.0, 0.0)
+    obs, sim = _obs(wall, pose, (4.0, 0.0), v=1.5)
+    v, w = DwaPolicy()(obs)
+    for _ in range(6):  # the chosen twist held for 1.2 s does not touch (checked by the sim)
+        assert not sim.step(float(v), float(w), 0.2).collided
+
+
+def test_drives_a_barn_world_to_its_goal_without_a_contact():
+    path = next(p for p in load_paths("barn_test").paths if p.name == "barn_20")
+    score = ScoreConfig()
+    env, tap = make_eval_env(SimBackend(), score, PlannerConfig(), stack_frame=1)
+    record = run_path(env, tap, DwaPolicy(), path, 0, score, seed=0, success_radius=0.5)
+    assert record.metrics.reached
+    assert record.metrics.collisions == 0
+    assert record.metrics.time_s < 20.0  # it drives at speed, not at a crawl
+
+
+def test_load_driver_maps_the_reserved_name_and_loads_files_otherwise(tiny_policy):
+    assert isinstance(load_driver("dwa"), DwaPolicy)
+    policy = load_driver(tiny_policy)
+    assert isinstance(policy, Policy)
+    assert DwaPolicy.sizes.stack_frame == 1
+    assert DwaPolicy.sizes.flat_obs_dim == 724
+    assert math.isfinite(float(DwaPolicy()(np.zeros(724, dtype=np.float32))[0]))
