@@ -10,19 +10,17 @@ import yaml
 
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.model_card import (
-    check_card,
-    format_card,
-    load_card,
-    shipped_cards,
-    summarize,
-)
-from ros_jackal_ext.evaluation.shipping import (
     ShipSettings,
     cast_policy_file,
+    check_card,
     evaluate_model,
+    format_card,
+    load_card,
     max_action_error,
     result_differences,
     ship_model,
+    shipped_cards,
+    summarize,
 )
 from ros_jackal_ext.paths import models_dir, package_root, resolve_model
 
@@ -213,11 +211,11 @@ def test_launch_files_turn_a_model_name_into_models_path(launch, model, expected
 def test_model_commands_from_the_cli(run_logdir, tmp_path, monkeypatch, capsys):
     from ros_jackal_ext import paths as paths_module
     from ros_jackal_ext.cli import main
-    from ros_jackal_ext.evaluation import model_card, shipping
+    from ros_jackal_ext.evaluation import model_card
 
     logdir, paths = run_logdir
     models = tmp_path / "models"
-    for module in (paths_module, model_card, shipping):
+    for module in (paths_module, model_card):
         monkeypatch.setattr(module, "models_dir", lambda: models)
     config = package_root() / "configs/td3_smoke.yaml"
     assert main(["model", "card", "--run-logdir", str(logdir), "--config", str(config),

@@ -68,7 +68,7 @@ def add_parser(subparsers: Any) -> None:
 
 
 def _card(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.evaluation.shipping import ShipSettings, ship_model
+    from ros_jackal_ext.evaluation.model_card import ShipSettings, ship_model
 
     card, path = ship_model(ShipSettings(
         args.run_logdir, args.config, args.name, args.paths, args.dtype, args.preset,
@@ -81,9 +81,14 @@ def _card(args: argparse.Namespace) -> int:
 
 
 def _check(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.evaluation.model_card import card_path, check_card, load_card, summarize
+    from ros_jackal_ext.evaluation.model_card import (
+        card_path,
+        check_card,
+        evaluate_model,
+        load_card,
+        summarize,
+    )
     from ros_jackal_ext.evaluation.model_card import shipped_cards as cards
-    from ros_jackal_ext.evaluation.shipping import evaluate_model
     from ros_jackal_ext.paths import package_root
 
     files = [card_path(n) for n in args.names] if args.names else cards()
