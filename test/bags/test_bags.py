@@ -10,7 +10,7 @@ from ros_jackal_ext.bags.reader import read_bag
 from ros_jackal_ext.bags.recorder import BagRecorder, typestore
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, analyze_bags, evaluate
-from ros_jackal_ext.evaluation.metrics import RunSamples, measure
+from ros_jackal_ext.evaluation.score import RunSamples, measure
 from ros_jackal_ext.sim.geometry import Pose2D
 
 ROS_ENV = {**os.environ, "PATH": "/usr/bin:" + os.environ.get("PATH", "")}

@@ -1,19 +1,26 @@
-"""The DWA baseline: its window and objective on hand-made scans, and closed-loop driving."""
+"""The DWA baseline and the DWA shield: window, objective and veto on hand-made scans, and
+closed-loop driving."""
 
 import math
 
 import numpy as np
 import pytest
+import torch
 
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
-from ros_jackal_ext.evaluation.dwa import DwaPolicy, load_driver
 from ros_jackal_ext.evaluation.paths import load_paths
-from ros_jackal_ext.evaluation.planner import PlannerConfig
+from ros_jackal_ext.evaluation.planner import (
+    DwaPolicy,
+    PlannerConfig,
+    ShieldedPolicy,
+    load_driver,
+)
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import ScoreConfig
-from ros_jackal_ext.rl_algos.serialize import Policy
+from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
+from ros_jackal_ext.rl_algos.serialize import Policy, save_policy
 from ros_jackal_ext.sim.geometry import Box, Pose2D, World
 from ros_jackal_ext.sim.simulator import Simulator
 
@@ -68,3 +75,36 @@ def test_load_driver_maps_the_reserved_name_and_loads_files_otherwise(tiny_polic
     assert DwaPolicy.sizes.stack_frame == 1
     assert DwaPolicy.sizes.flat_obs_dim == 724
     assert math.isfinite(float(DwaPolicy()(np.zeros(724, dtype=np.float32))[0]))
+
+
+def _full_ahead_policy() -> Policy:
+    """A real actor whose output is tanh(bias) whatever it sees: v = max_v, w = 0."""
+    actor = Actor(NetSizes(hidden=16))
+    with torch.no_grad():
+        actor.out.weight.zero_()
+        actor.out.bias.copy_(torch.tensor([20.0, 0.0]))
+    return Policy(actor, np.array([CONFIG.min_v, CONFIG.min_w], dtype=np.float32),
+                  np.array([CONFIG.max_v, CONFIG.max_w], dtype=np.float32))
+
+
+def test_shield_passes_safe_commands_and_replaces_colliding_ones():
+    shield = ShieldedPolicy(_full_ahead_policy())
+    open_obs, _ = _obs(World("empty"), Pose2D(0.0, 0.0, 0.0), (6.0, 0.0))
+    np.testing.assert_allclose(shield(open_obs), [CONFIG.max_v, 0.0], atol=1e-5)
+    assert shield.vetoes == 0
+    wall = World("wall", boxes=(Box("wall", 1.2, 0.0, 0.0, 0.2, 6.0),))
+    obs, sim = _obs(wall, Pose2D(0.0, 0.0, 0.0), (4.0, 0.0), v=1.5)
+    v, w = shield(obs)  # full ahead would touch the wall within 0.6 s
+    assert shield.vetoes == 1
+    np.testing.assert_allclose([v, w], DwaPolicy()(obs))
+    for _ in range(3):
+        assert not sim.step(float(v), float(w), 0.2).collided
+
+
+def test_load_driver_puts_a_named_policy_behind_the_shield(tmp_path):
+    path = tmp_path / "ahead.safetensors"
+    policy = _full_ahead_policy()
+    save_policy(path, policy.actor, policy.action_low, policy.action_high)
+    shield = load_driver(f"{path}+dwa")
+    assert isinstance(shield, ShieldedPolicy)
+    assert shield.sizes == policy.sizes

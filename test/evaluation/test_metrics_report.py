@@ -2,10 +2,9 @@ import numpy as np
 import pytest
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.metrics import RunSamples, collision_starts, measure
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.evaluation.results import read_csv, result_row, summary, write_csv
-from ros_jackal_ext.evaluation.score import preset
+from ros_jackal_ext.evaluation.score import RunSamples, collision_starts, measure, preset
 
 
 def test_collision_events_are_rising_edges_or_gaps():

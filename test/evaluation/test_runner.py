@@ -2,11 +2,10 @@ import numpy as np
 import pytest
 
 from ros_jackal_ext.envs.backends import SimBackend
-from ros_jackal_ext.evaluation.compare import compare
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
 from ros_jackal_ext.evaluation.paths import load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
-from ros_jackal_ext.evaluation.results import COLUMNS, read_result_dir
+from ros_jackal_ext.evaluation.results import COLUMNS, compare, read_result_dir
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import ScoreConfig
 from ros_jackal_ext.rl_algos.serialize import load_policy

@@ -13,7 +13,7 @@ tracks: every model but the robot, at each message) and ``/collision_dynamic`` (
 latest contact was with a moving obstacle; each sample takes the latest value at or before it).
 
 The result is plain arrays (:class:`BagRun`): what a run *is* (samples), not what it scored.
-Measuring it is the evaluation's job (``evaluation.metrics.measure``), the same code a live run
+Measuring it is the evaluation's job (``evaluation.score.measure``), the same code a live run
 goes through, so this package needs nothing above ``sim/``.
 """
 

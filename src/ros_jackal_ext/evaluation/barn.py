@@ -46,8 +46,8 @@ from ros_jackal_ext.errors import ConfigError
 
 if TYPE_CHECKING:
     from ros_jackal_ext.envs.backends import Transition
-    from ros_jackal_ext.evaluation.metrics import RunRecord
     from ros_jackal_ext.evaluation.paths import TestPath
+    from ros_jackal_ext.evaluation.score import RunRecord
 
 __all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "JOURNAL", "ROW_PRESET", "SUMMARY_KEYS",
            "BarnOutcome", "BarnSettings", "BarnWorld", "ProtocolClock", "add_parser",
@@ -478,7 +478,7 @@ def _entry(idx: int, run: int, start: tuple[float, float, float], record: RunRec
 
 def _record(world: BarnWorld, entry: dict[str, Any]) -> tuple[RunRecord, BarnOutcome]:
     """A journal entry back to the runner's record (measured again) and its outcome."""
-    from ros_jackal_ext.evaluation.metrics import RunRecord, RunSamples, measure
+    from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure
 
     samples = RunSamples(np.asarray(entry["times"], dtype=np.float64),
                          np.asarray(entry["poses"], dtype=np.float64).reshape(-1, 3),
@@ -516,8 +516,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
     """
     from ros_jackal_ext.envs.backends import make_backend
-    from ros_jackal_ext.evaluation.dwa import load_driver
-    from ros_jackal_ext.evaluation.planner import PlannerConfig
+    from ros_jackal_ext.evaluation.planner import PlannerConfig, load_driver
     from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path
 
     if settings.runs < 1:

@@ -15,12 +15,11 @@ from pathlib import Path
 
 from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.metrics import RunRecord, RunSamples, measure
 from ros_jackal_ext.evaluation.paths import PathSet, TestPath, format_paths, load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.results import Row, write_result_dir
 from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path
-from ros_jackal_ext.evaluation.score import preset
+from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure, preset
 
 __all__ = ["EvalSettings", "analyze_bags", "evaluate"]
 
@@ -55,7 +54,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     """
     from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.evaluation.dwa import load_driver
+    from ros_jackal_ext.evaluation.planner import load_driver
 
     if settings.planner not in ("none", "global"):
         msg = f"expected 'none' or 'global', got {settings.planner!r}"

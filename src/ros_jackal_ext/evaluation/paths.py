@@ -22,24 +22,63 @@ runner draws from ``[seed, run seed]``)::
     paths:
       - name: task_1
         seed: 1001                 # draw of this task's moving obstacles
+
 :func:`format_paths` writes the same layout, so generated files keep the unit comments.
+
+**Sampling.** Random test paths drawn like the training tasks: ``ros_jackal_ext paths sample``.
+
+Start and goal come from the env's own sampler (:class:`~ros_jackal_ext.envs.tasks.RandomTask`:
+``min``-``max`` m apart, both ``clearance`` m from every obstacle surface, joined by a path for
+the footprint's inscribed disk), so a held-out task differs from a training task only in its
+world and its seed. Each pair is kept only if the evaluation's robot disk (r = 0.333 m, as
+race.yaml) can reach the goal, and its optimal distance is stored as race.yaml stores it.
+
+**The dynamic test sets** of issue 15, fixed before any dynamic model is trained.
+
+``ros_jackal_ext dynamic-sets`` writes (``--check`` compares instead):
+
+* ``worlds/dynamic/corridor.world``: a DynaBARN-like corridor, 24 x 8 m inside walls of 0.2 m
+  boxes, no static obstacle inside (the crossing cylinders are the test);
+* ``configs/paths/dynamic_corridor.yaml``: 50 tasks from one end to the other, start
+  (-10, y, 0) and goal (10, y) with y drawn in [-2, 2] m (20 m apart), and 10 cylinders of
+  radius 0.2-0.4 m at 0.3-1.0 m/s, ``bounce`` (they cross the corridor, reflecting off its walls
+  and ends), each task's draw pinned by its ``seed``;
+* ``configs/paths/dynamic_heldout.yaml``: the 100 held-out tasks of
+  ``configs/paths/heldout_worlds.yaml`` (worlds/heldout/) with 8 cylinders of radius 0.2-0.4 m at
+  0.2-1.0 m/s, ``bounce``, seeded likewise.
+
+Neither set may be named by a training config (test/sim/test_heldout_worlds.py); the training
+distribution of ``configs/td3_dynamic.yaml`` covers these parameters without being them.
 """
 
 from __future__ import annotations
 
+import argparse
 import json
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+from shapely.geometry import Point
+
 from ros_jackal_ext.config import from_dict, load_yaml, spec
 from ros_jackal_ext.envs.dynamic_obstacles import DynamicObstaclesSpec, parse_dynamic_obstacles
-from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.optimal import CIRCUMSCRIBED_RADIUS, OptimalPath, VisibilityGraph
-from ros_jackal_ext.paths import configs_dir, resolve_world
+from ros_jackal_ext.errors import ConfigError, TaskSamplingError
+from ros_jackal_ext.evaluation.optimal import (
+    CIRCUMSCRIBED_RADIUS,
+    OptimalPath,
+    VisibilityGraph,
+    grown_obstacles,
+)
+from ros_jackal_ext.paths import configs_dir, package_root, resolve_world
+from ros_jackal_ext.sim.geometry import Bounds, Box, Pose2D, World
 
-__all__ = ["PathSet", "TestPath", "format_paths", "load_paths", "optimal_paths"]
-
+__all__ = ["CORRIDOR_SEED", "CORRIDOR_SPEC", "HELDOUT_DYNAMIC_SEED", "HELDOUT_SPEC", "PathSet",
+           "SampleSpec", "TestPath", "add_parser", "corridor_paths", "corridor_world",
+           "dynamic_set_files", "format_paths", "heldout_dynamic_paths", "load_paths",
+           "optimal_paths", "plot_tracks", "sample_paths"]
 
 @dataclass(frozen=True)
 class TestPath:
@@ -158,3 +197,254 @@ def optimal_paths(paths: PathSet) -> list[OptimalPath]:
             graphs[p.world] = graph
         out.append(graph.shortest_path((p.start[0], p.start[1]), p.goal))
     return out
+
+
+# --- sampling ----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class SampleSpec:
+    """How ``paths sample`` draws tasks (defaults: the thesis's training task)."""
+
+    count: int = 10
+    """Tasks per world."""
+    min_distance: float = 8.0
+    """Least |start - goal| (m), the env's task_min_distance."""
+    max_distance: float = 11.0
+    """Greatest |start - goal| (m), the env's task_max_distance."""
+    clearance: float = 1.7
+    """Least distance (m) from start and goal to every obstacle surface (task_clearance)."""
+    seed: int = 0
+    """World k of the list draws from ``numpy.random.default_rng([seed, k])``."""
+    path_radius: float = 0.215
+    """Disk the env's sampler requires along a start-goal path (task_path_radius)."""
+    robot_radius: float = CIRCUMSCRIBED_RADIUS
+    """Disk of the optimal distance (m); pairs it cannot drive are redrawn."""
+    max_tries: int = 100_000
+    """Candidate pairs per draw (task_max_tries)."""
+    max_redraws: int = 50
+    """Redraws per task when the robot disk cannot reach the goal (or a point is outside)."""
+    inside_hull: bool = False
+    """Keep start and goal inside the convex hull of the obstacles: a world that is not
+    enclosed (race) has sampling-area corners outside its track."""
+
+
+def sample_paths(worlds: Sequence[str], spec: SampleSpec, *, name_prefix: str = "") -> PathSet:
+    """``spec.count`` tasks in each world, named ``<prefix><world file stem>_<k>`` (k from 1).
+
+    Raises:
+        ConfigError: a bad count or distance range.
+        TaskSamplingError: a world admits no such task (the env sampler's message), or the robot
+            disk cannot reach the goal of ``max_redraws`` pairs in a row.
+    """
+    from ros_jackal_ext.envs.tasks import RandomTask
+    from ros_jackal_ext.paths import resolve_world
+    from ros_jackal_ext.sim.sdf import load_world
+
+    if spec.count < 1:
+        msg = f"expected an integer >= 1, got {spec.count}"
+        raise ConfigError(msg, where="paths sample", field="--count")
+    if not 0 < spec.min_distance <= spec.max_distance:
+        msg = f"expected 0 < --min <= --max, got {spec.min_distance:g} and {spec.max_distance:g}"
+        raise ConfigError(msg, where="paths sample", field="--min")
+    out: list[TestPath] = []
+    stems = [Path(w).name.removesuffix(".world") for w in worlds]  # heldout/heldout_3 -> heldout_3
+    labels = stems if len(set(stems)) == len(stems) else [
+        str(w).removesuffix(".world").replace("/", "_") for w in worlds]
+    for index, name in enumerate(worlds):
+        world = load_world(resolve_world(name))
+        sampler = RandomTask(world, min_distance=spec.min_distance,
+                             max_distance=spec.max_distance, clearance=spec.clearance,
+                             path_radius=spec.path_radius, max_tries=spec.max_tries)
+        graph = VisibilityGraph(world, spec.robot_radius)
+        hull = grown_obstacles(world, 0.0).convex_hull if spec.inside_hull else None
+        rng = np.random.default_rng([spec.seed, index])
+        label = labels[index]
+        for k in range(spec.count):
+            for _ in range(spec.max_redraws):
+                start_pose, goal_pose = sampler.sample(rng)
+                # the file keeps 3 decimals: compute the optimal distance for what it stores
+                start = (round(start_pose.x, 3), round(start_pose.y, 3), round(start_pose.yaw, 3))
+                goal = (round(goal_pose.x, 3), round(goal_pose.y, 3))
+                ends = (Point(start[:2]), Point(goal))
+                if hull is not None and not all(hull.contains(q) for q in ends):
+                    continue
+                try:
+                    length = graph.shortest_path((start[0], start[1]), goal).length
+                except TaskSamplingError:  # the 0.333 m disk cannot pass where 0.215 m can
+                    continue
+                break
+            else:
+                msg = (f"expected a task the {spec.robot_radius:.3f} m robot disk can drive, got "
+                       f"none in {spec.max_redraws} draws")
+                raise TaskSamplingError(msg, where=name, field="task")
+            out.append(TestPath(
+                f"{name_prefix}{label}_{k + 1}", start, goal,
+                round(length, 3), name,
+                f"random task: {spec.min_distance:g}-{spec.max_distance:g} m apart, "
+                f"{spec.clearance:g} m clearance"))
+    default = worlds[0] if len(set(worlds)) == 1 else ""
+    return PathSet(tuple(out), default, spec.robot_radius)
+
+
+# --- dynamic sets ------------------------------------------------------------------------------
+
+CORRIDOR_LENGTH_M, CORRIDOR_WIDTH_M, WALL_M = 24.0, 8.0, 0.2
+CORRIDOR_SPEC: dict[str, Any] = {"count": 10, "radius": [0.2, 0.4], "speed": [0.3, 1.0],
+                                 "motion": "bounce"}
+"""Issue 15's corridor set: 10 cylinders, r 0.2-0.4 m, 0.3-1.0 m/s, bounce."""
+HELDOUT_SPEC: dict[str, Any] = {"count": 8, "radius": [0.2, 0.4], "speed": [0.2, 1.0],
+                                "motion": "bounce"}
+"""Issue 15's held-out set: 8 cylinders, r 0.2-0.4 m, 0.2-1.0 m/s, bounce."""
+CORRIDOR_SEED = 151_000
+"""Task k of the corridor set has seed CORRIDOR_SEED + k (its y and its obstacles)."""
+HELDOUT_DYNAMIC_SEED = 152_000
+"""Task k of the dynamic held-out set has seed HELDOUT_DYNAMIC_SEED + k."""
+CORRIDOR_TASKS = 50
+
+
+def corridor_world() -> World:
+    """The 24 x 8 m corridor: four walls (their inner faces at x = +-12, y = +-4), nothing else."""
+    hx, hy, t = CORRIDOR_LENGTH_M / 2, CORRIDOR_WIDTH_M / 2, WALL_M
+    walls = (Box("wall_north", 0.0, hy + t / 2, 0.0, 2 * hx + 2 * t, t, 1.0),
+             Box("wall_south", 0.0, -hy - t / 2, 0.0, 2 * hx + 2 * t, t, 1.0),
+             Box("wall_east", hx + t / 2, 0.0, 0.0, t, 2 * hy, 1.0),
+             Box("wall_west", -hx - t / 2, 0.0, 0.0, t, 2 * hy, 1.0))
+    return World("corridor", boxes=walls, bounds=Bounds(-hx - t, -hy - t, hx + t, hy + t))
+
+
+def corridor_paths(world: str = "dynamic/corridor") -> PathSet:
+    """The 50 corridor tasks (module docstring)."""
+    graph = VisibilityGraph(corridor_world())
+    tasks = []
+    for k in range(1, CORRIDOR_TASKS + 1):
+        seed = CORRIDOR_SEED + k
+        y = round(float(np.random.default_rng(seed).uniform(-2.0, 2.0)), 3)
+        start, goal = (-10.0, y, 0.0), (10.0, y)
+        length = graph.shortest_path(start[:2], goal).length
+        tasks.append(TestPath(f"corridor_{k}", start, goal, round(length, 3), world,
+                              "20 m down the corridor through 10 crossing cylinders",
+                              None, seed))
+    return PathSet(tuple(tasks), world, description=(
+        "Dynamic corridor (issue 15): 24 x 8 m, 20 m end to end, 10 crossing cylinders "
+        "(r 0.2-0.4 m, 0.3-1.0 m/s, bounce) drawn per task seed; never used in training"),
+        dynamic_obstacles=CORRIDOR_SPEC)
+
+
+def heldout_dynamic_paths() -> PathSet:
+    """The 100 held-out tasks with 8 moving cylinders each (module docstring)."""
+    static = load_paths(configs_dir() / "paths" / "heldout_worlds.yaml")
+    tasks = tuple(replace(p, name=f"dynamic_{p.name}", seed=HELDOUT_DYNAMIC_SEED + k,
+                          description="held-out task with 8 moving cylinders")
+                  for k, p in enumerate(static.paths, start=1))
+    return PathSet(tasks, "", static.clearance, description=(
+        "Dynamic held-out tasks (issue 15): the 100 tasks of heldout_worlds.yaml with 8 moving "
+        "cylinders (r 0.2-0.4 m, 0.2-1.0 m/s, bounce) drawn per task seed; never used in "
+        "training"), dynamic_obstacles=HELDOUT_SPEC)
+
+
+_HEADER = """Written by: ros_jackal_ext dynamic-sets (src/ros_jackal_ext/evaluation/paths.py)
+{what}
+Each task's moving obstacles are drawn from [seed, run seed] (evaluate --seed 0: run k draws
+[seed, k]); dynamic_obstacles is the env's keyword (envs/dynamic_obstacles.py)."""
+
+
+def dynamic_set_files() -> dict[Path, str]:
+    """Repository-relative path -> text of every file ``dynamic-sets`` writes."""
+    from ros_jackal_ext.sim.sdf import world_to_sdf
+
+    return {
+        Path("worlds/dynamic/corridor.world"): world_to_sdf(corridor_world()),
+        Path("configs/paths/dynamic_corridor.yaml"): format_paths(corridor_paths(), _HEADER.format(
+            what="50 corridor tasks, start (-10, y) -> goal (10, y), y in [-2, 2] m per seed.")),
+        Path("configs/paths/dynamic_heldout.yaml"): format_paths(
+            heldout_dynamic_paths(), _HEADER.format(
+                what="The 100 held-out tasks of heldout_worlds.yaml, 8 moving cylinders each.")),
+    }
+
+
+def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
+    """docs/images/dynamic_tracks.png: the first task of each set and its obstacles' tracks.
+
+    The robot stands at the start; each obstacle is drawn where it is after ``seconds`` (with its
+    velocity arrow) and its track since the reset dotted, as the first run ([seed, 0]) draws it.
+    """
+    import matplotlib.pyplot as plt
+
+    from ros_jackal_ext.atomic import atomic_savefig
+    from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
+    from ros_jackal_ext.envs.env_config import EnvConfig
+    from ros_jackal_ext.paths import resolve_world
+    from ros_jackal_ext.sim.render import render_world
+    from ros_jackal_ext.sim.sdf import load_world
+    from ros_jackal_ext.sim.simulator import Simulator
+
+    tasks = [load_paths(configs_dir() / "paths" / f"{name}.yaml").paths[0]
+             for name in ("dynamic_corridor", "dynamic_heldout")]
+    fig, axes = plt.subplots(1, 2, figsize=(14, 5.2), dpi=110,
+                             gridspec_kw={"width_ratios": [2.1, 1.2]})
+    for ax, task in zip(axes, tasks, strict=True):
+        world = load_world(resolve_world(task.world))
+        start, goal = Pose2D(*task.start), Pose2D(*task.goal, 0.0)
+        spec = parse_dynamic_obstacles(task.dynamic_obstacles)
+        if spec is None or task.seed is None:
+            msg = "expected a seeded task with moving obstacles, got none"
+            raise ConfigError(msg, where=task.name, field="dynamic_obstacles")
+        obstacles = draw_obstacles(spec, world, start, goal, np.random.default_rng([task.seed, 0]),
+                                   keep_out=EnvConfig().task_clearance, horizon=seconds)
+        sim = Simulator(world)
+        sim.set_dynamic_obstacles(obstacles)
+        sim.set_pose(start)
+        tracks: dict[str, list[tuple[float, float]]] = {o.name: [] for o in obstacles}
+        for _ in range(round(seconds / 0.2)):
+            for state in sim.dynamic_states():
+                tracks[state.name].append((state.x, state.y))
+            sim.step(0.0, 0.0, 0.2)
+        render_world(world, pose=start, start=task.start[:2], goal=task.goal, ax=ax,
+                     dynamic=sim.dynamic_states(),
+                     tracks={k: np.array(v) for k, v in tracks.items()},
+                     title=f"{task.name}: {len(obstacles)} moving cylinders, {seconds:g} s")
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.85)
+        ax.title.set_fontsize(10)
+    fig.suptitle("Dynamic test sets (issue 15): first task of each, robot standing at the start; "
+                 "obstacles where they are after the tracks (dotted), velocity arrows over 1 s",
+                 fontsize=10)
+    fig.tight_layout()
+    atomic_savefig(fig, out, bbox_inches="tight")
+    plt.close(fig)
+
+
+def add_parser(subparsers: Any) -> None:
+    """Register ``dynamic-sets``."""
+    p = subparsers.add_parser("dynamic-sets", help="write (or --check) the dynamic test sets: "
+                              "worlds/dynamic/corridor.world and configs/paths/dynamic_*.yaml")
+    p.add_argument("--root", type=Path, default=None,
+                   help="repository root to write under (default: this package's)")
+    p.add_argument("--check", action="store_true",
+                   help="compare the files with the generator instead of writing them")
+    p.add_argument("--figure", type=Path, default=None, metavar="PNG",
+                   help="also draw the first task of each set with its obstacles' tracks "
+                        "(docs/images/dynamic_tracks.png)")
+    p.set_defaults(func=_run)
+
+
+def _run(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.atomic import atomic_write_text
+
+    root = args.root if args.root is not None else package_root()
+    stale = []
+    for rel, text in dynamic_set_files().items():
+        path = root / rel
+        if args.check:
+            if not path.is_file() or path.read_text(encoding="utf-8") != text:
+                stale.append(str(rel))
+            continue
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(path, text)
+        print(f"wrote {path}")
+    if stale:
+        msg = f"expected the generator's files, got stale ones: {', '.join(stale)}"
+        raise ConfigError(msg, where="dynamic-sets --check", field="files")
+    if args.figure is not None:
+        plot_tracks(args.figure)
+        print(f"wrote {args.figure}")
+    return 0

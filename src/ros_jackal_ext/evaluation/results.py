@@ -20,6 +20,8 @@ byte-identical metric columns. ``return`` is empty for rows recomputed from bags
 rewards). SD is the sample standard deviation (ddof = 1), which reproduces Table 4.8's time,
 distance and collision columns from Tables 4.6/4.7 (its metric SDs, 31.25 and 20.41, do not
 follow from the tables' own rows: those give 31.43 and 31.66).
+
+``compare``: result directories side by side (extended vs not, with vs without the planner).
 """
 
 from __future__ import annotations
@@ -36,24 +38,25 @@ import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.metrics import RunMetrics, RunRecord
 from ros_jackal_ext.evaluation.paths import PathSet, TestPath, load_paths, optimal_paths
-from ros_jackal_ext.evaluation.plots import RunTrace, plot_path, plot_path_set
+from ros_jackal_ext.evaluation.plots import RunTrace, plot_comparison, plot_path, plot_path_set
 from ros_jackal_ext.evaluation.score import (
     BARN_CLIP_ICRA2022,
     BARN_CLIP_LATER,
+    RunMetrics,
+    RunRecord,
     ScoreConfig,
     barn_metric,
     navigation_score,
     spl,
 )
-from ros_jackal_ext.evaluation.statistics import success_with_ci
+from ros_jackal_ext.evaluation.statistics import paired_tests_markdown, success_with_ci
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.geometry import World
 
-__all__ = ["COLUMNS", "DYNAMIC_COLUMNS", "ResultDir", "Row", "collision_split", "compare_markdown",
-           "read_csv", "read_result_dir", "result_row", "results_markdown", "summary", "worlds_of",
-           "write_csv", "write_result_dir"]
+__all__ = ["COLUMNS", "DYNAMIC_COLUMNS", "ResultDir", "Row", "collision_split", "compare",
+           "compare_markdown", "read_csv", "read_result_dir", "result_row", "results_markdown",
+           "summary", "worlds_of", "write_csv", "write_result_dir"]
 
 COLUMNS = ("path", "run", "world", "time_s", "distance_m", "collisions", "reached", "score",
            "failure", "distance_penalty", "time_penalty", "collision_penalty",
@@ -354,3 +357,37 @@ def _mean_sd(mean: float, sd: float) -> str:
 
 def _yes(flag: bool) -> str:
     return "yes" if flag else "no"
+
+
+# --- compare -----------------------------------------------------------------------------------
+
+def compare(dirs: Sequence[Path], labels: Sequence[str] | None = None,
+            out: Path | None = None) -> Path:
+    """Write ``compare.md`` and ``compare.png`` for ``dirs``; returns the output directory.
+
+    Paths are matched by name; the figure shows the paths of the first directory.
+
+    Raises:
+        ConfigError: fewer than two directories, or labels that do not match them.
+    """
+    if len(dirs) < 2:
+        msg = f"expected at least two result directories, got {len(dirs)}"
+        raise ConfigError(msg, where="compare", field="dirs")
+    results = [read_result_dir(d) for d in dirs]
+    names = list(labels) if labels else [str(r.meta.get("label") or d.name)
+                                         for r, d in zip(results, dirs, strict=True)]
+    if len(names) != len(dirs) or len(set(names)) != len(names):
+        msg = f"expected {len(dirs)} distinct labels, got {names}"
+        raise ConfigError(msg, where="compare", field="--labels")
+    target = out or dirs[0]
+    target.mkdir(parents=True, exist_ok=True)
+    tables = [r.rows for r in results]
+    atomic_write_text(target / "compare.md",  # statistics: McNemar + Wilcoxon vs the first set
+                      compare_markdown(tables, names) + "\n" + paired_tests_markdown(tables, names))
+    first = results[0].paths
+    shown = PathSet(tuple(p for p in first.paths if p.name in results[0].traces), first.world,
+                    first.clearance)
+    optimal = {p.name: o.points for p, o in zip(shown.paths, optimal_paths(shown), strict=True)}
+    plot_comparison(target / "compare.png", worlds_of(shown), shown.paths, optimal,
+                    {name: r.traces for name, r in zip(names, results, strict=True)})
+    return target

@@ -42,10 +42,9 @@ import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.metrics import RunRecord
 from ros_jackal_ext.evaluation.paths import load_paths
 from ros_jackal_ext.evaluation.results import Row, result_row, write_result_dir
-from ros_jackal_ext.evaluation.score import preset
+from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval
 from ros_jackal_ext.sim.randomization import (
     PRESETS,
@@ -118,7 +117,7 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     """
     from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.evaluation.dwa import load_driver
+    from ros_jackal_ext.evaluation.planner import load_driver
     from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 
     if not settings.models:

@@ -27,10 +27,9 @@ import numpy as np
 from ros_jackal_ext.envs.backends import Backend, Transition
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
-from ros_jackal_ext.evaluation.metrics import RunRecord, RunSamples, measure
 from ros_jackal_ext.evaluation.paths import TestPath
 from ros_jackal_ext.evaluation.planner import GlobalPlanner, PlannerConfig
-from ros_jackal_ext.evaluation.score import ScoreConfig
+from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, ScoreConfig, measure
 from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World
 from ros_jackal_ext.sim.scenario import Scenario
