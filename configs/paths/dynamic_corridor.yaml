@@ -1,4 +1,4 @@
-# Written by: ros_jackal_ext dynamic-sets (src/ros_jackal_ext/evaluation/paths.py)
+# Written by: ros_jackal_ext dynamic-sets (src/ros_jackal_ext/evaluation/path_sets.py)
 # 50 corridor tasks, start (-10, y) -> goal (10, y), y in [-2, 2] m per seed.
 # Each task's moving obstacles are drawn from [seed, run seed] (evaluate --seed 0: run k draws
 # [seed, k]); dynamic_obstacles is the env's keyword (envs/dynamic_obstacles.py).

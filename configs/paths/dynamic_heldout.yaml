@@ -1,4 +1,4 @@
-# Written by: ros_jackal_ext dynamic-sets (src/ros_jackal_ext/evaluation/paths.py)
+# Written by: ros_jackal_ext dynamic-sets (src/ros_jackal_ext/evaluation/path_sets.py)
 # The 100 held-out tasks of heldout_worlds.yaml, 8 moving cylinders each.
 # Each task's moving obstacles are drawn from [seed, run seed] (evaluate --seed 0: run k draws
 # [seed, k]); dynamic_obstacles is the env's keyword (envs/dynamic_obstacles.py).

@@ -32,7 +32,7 @@ from ros_jackal_ext.evaluation.barn import (
     reference_path,
     run_barn,
 )
-from ros_jackal_ext.evaluation.paths import TestPath
+from ros_jackal_ext.evaluation.path_sets import TestPath
 from ros_jackal_ext.evaluation.results import COLUMNS, compare, read_result_dir
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.sim.geometry import Bounds, Box, Cylinder, World

@@ -10,7 +10,7 @@ import torch
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
-from ros_jackal_ext.evaluation.paths import load_paths
+from ros_jackal_ext.evaluation.path_sets import load_paths
 from ros_jackal_ext.evaluation.planner import (
     DwaPolicy,
     PlannerConfig,

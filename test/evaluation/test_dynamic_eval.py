@@ -13,7 +13,7 @@ import pytest
 from ros_jackal_ext.bags.reader import read_bag
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, analyze_bags, evaluate
-from ros_jackal_ext.evaluation.paths import format_paths, load_paths
+from ros_jackal_ext.evaluation.path_sets import format_paths, load_paths
 
 ROS_ENV = {**os.environ, "PATH": "/usr/bin:" + os.environ.get("PATH", "")}
 PATHS = """world: race  # default world

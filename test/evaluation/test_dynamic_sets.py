@@ -9,7 +9,7 @@ import pytest
 
 from ros_jackal_ext.cli import main
 from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
-from ros_jackal_ext.evaluation.paths import dynamic_set_files, load_paths, optimal_paths
+from ros_jackal_ext.evaluation.path_sets import dynamic_set_files, load_paths, optimal_paths
 from ros_jackal_ext.paths import package_root, resolve_world
 from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.sdf import load_world

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.paths import TestPath
+from ros_jackal_ext.evaluation.path_sets import TestPath
 from ros_jackal_ext.evaluation.results import read_csv, result_row, summary, write_csv
 from ros_jackal_ext.evaluation.score import RunSamples, collision_starts, measure, preset
 

@@ -3,7 +3,7 @@ import pytest
 
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
-from ros_jackal_ext.evaluation.paths import load_paths
+from ros_jackal_ext.evaluation.path_sets import load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.results import COLUMNS, compare, read_result_dir
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path

@@ -89,7 +89,7 @@ def test_no_training_config_uses_a_dynamic_test_set(config: Path) -> None:
     import re
 
     from ros_jackal_ext.envs.dynamic_obstacles import parse_dynamic_obstacles
-    from ros_jackal_ext.evaluation.paths import CORRIDOR_SPEC, HELDOUT_SPEC, load_paths
+    from ros_jackal_ext.evaluation.path_sets import CORRIDOR_SPEC, HELDOUT_SPEC, load_paths
 
     text = config.read_text()
     for name in ("dynamic/corridor", "dynamic_corridor", "dynamic_heldout"):

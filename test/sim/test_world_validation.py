@@ -111,7 +111,7 @@ def test_a_fifo_world_is_refused_not_waited_on(tmp_path: Path) -> None:
 ])
 def test_path_files_name_the_file_and_path(tmp_path: Path, text: str, message: str) -> None:
     from ros_jackal_ext.errors import ConfigError
-    from ros_jackal_ext.evaluation.paths import load_paths
+    from ros_jackal_ext.evaluation.path_sets import load_paths
 
     path = tmp_path / "paths.yaml"
     path.write_text(text)

@@ -59,7 +59,7 @@ def test_dynamic_config_is_the_fast_config_with_moving_obstacles() -> None:
     """td3_dynamic.yaml: the fast learner on the extended task, plus env.kwargs.dynamic_obstacles,
     whose ranges cover both dynamic test sets' parameters."""
     from ros_jackal_ext.envs.dynamic_obstacles import parse_dynamic_obstacles
-    from ros_jackal_ext.evaluation.paths import CORRIDOR_SPEC, HELDOUT_SPEC
+    from ros_jackal_ext.evaluation.path_sets import CORRIDOR_SPEC, HELDOUT_SPEC
 
     fast = load_run_config(configs_dir() / "td3_extended_fast.yaml")
     dyn = load_run_config(configs_dir() / "td3_dynamic.yaml")

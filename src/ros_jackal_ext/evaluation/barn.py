@@ -46,7 +46,7 @@ from ros_jackal_ext.errors import ConfigError
 
 if TYPE_CHECKING:
     from ros_jackal_ext.envs.backends import Transition
-    from ros_jackal_ext.evaluation.paths import TestPath
+    from ros_jackal_ext.evaluation.path_sets import TestPath
     from ros_jackal_ext.evaluation.score import RunRecord
 
 __all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "JOURNAL", "ROW_PRESET", "SUMMARY_KEYS",
@@ -463,7 +463,7 @@ def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld]
 
 def _test_path(world: BarnWorld, start: tuple[float, float, float] = BARN_START,
                description: str = "") -> TestPath:
-    from ros_jackal_ext.evaluation.paths import TestPath
+    from ros_jackal_ext.evaluation.path_sets import TestPath
 
     return TestPath(world.name, start, BARN_GOAL, world.length, str(world.world), description)
 
@@ -580,7 +580,7 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
            done: dict[tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
     """Every run is in: the standard result directory, then summary.json (last, atomically)."""
     from ros_jackal_ext.atomic import atomic_write_text
-    from ros_jackal_ext.evaluation.paths import PathSet, format_paths
+    from ros_jackal_ext.evaluation.path_sets import PathSet, format_paths
     from ros_jackal_ext.evaluation.results import FIGURE_RUNS, write_result_dir
     from ros_jackal_ext.evaluation.score import preset
 

@@ -236,7 +236,7 @@ def _list(args: argparse.Namespace) -> int:
 
 def _sample(args: argparse.Namespace) -> int:
     from ros_jackal_ext.atomic import atomic_write_text
-    from ros_jackal_ext.evaluation.paths import PathSet, SampleSpec, format_paths, sample_paths
+    from ros_jackal_ext.evaluation.path_sets import PathSet, SampleSpec, format_paths, sample_paths
 
     if args.output.suffix not in (".yaml", ".yml"):
         msg = f"expected a .yaml file, got {args.output.name!r}"

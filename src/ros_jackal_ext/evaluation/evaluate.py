@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.paths import PathSet, TestPath, format_paths, load_paths
+from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths, load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.results import Row, write_result_dir
 from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path

@@ -21,7 +21,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from ros_jackal_ext.atomic import atomic_savefig
-from ros_jackal_ext.evaluation.paths import TestPath
+from ros_jackal_ext.evaluation.path_sets import TestPath
 from ros_jackal_ext.sim.geometry import World
 from ros_jackal_ext.sim.render import draw_dynamic, draw_world
 

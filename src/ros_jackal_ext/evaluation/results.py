@@ -38,7 +38,7 @@ import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.paths import PathSet, TestPath, load_paths, optimal_paths
+from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, load_paths, optimal_paths
 from ros_jackal_ext.evaluation.plots import RunTrace, plot_comparison, plot_path, plot_path_set
 from ros_jackal_ext.evaluation.score import (
     BARN_CLIP_ICRA2022,

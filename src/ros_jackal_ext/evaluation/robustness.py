@@ -42,7 +42,7 @@ import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.paths import load_paths
+from ros_jackal_ext.evaluation.path_sets import load_paths
 from ros_jackal_ext.evaluation.results import Row, result_row, write_result_dir
 from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval

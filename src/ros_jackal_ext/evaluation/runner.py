@@ -27,7 +27,7 @@ import numpy as np
 from ros_jackal_ext.envs.backends import Backend, Transition
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
-from ros_jackal_ext.evaluation.paths import TestPath
+from ros_jackal_ext.evaluation.path_sets import TestPath
 from ros_jackal_ext.evaluation.planner import GlobalPlanner, PlannerConfig
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, ScoreConfig, measure
 from ros_jackal_ext.sim.dynamic import ObstacleState

@@ -49,7 +49,7 @@ import numpy as np
 
 from ros_jackal_ext.config import spec
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.paths import TestPath
+from ros_jackal_ext.evaluation.path_sets import TestPath
 
 __all__ = ["BARN_CLIP_ICRA2022", "BARN_CLIP_LATER", "PRESETS", "RunMetrics", "RunRecord",
            "RunSamples", "ScoreBreakdown", "ScoreConfig", "barn_metric", "collision_starts",

@@ -342,7 +342,7 @@ def heldout_dynamic_paths() -> PathSet:
         "training"), dynamic_obstacles=HELDOUT_SPEC)
 
 
-_HEADER = """Written by: ros_jackal_ext dynamic-sets (src/ros_jackal_ext/evaluation/paths.py)
+_HEADER = """Written by: ros_jackal_ext dynamic-sets (src/ros_jackal_ext/evaluation/path_sets.py)
 {what}
 Each task's moving obstacles are drawn from [seed, run seed] (evaluate --seed 0: run k draws
 [seed, k]); dynamic_obstacles is the env's keyword (envs/dynamic_obstacles.py)."""
