@@ -171,35 +171,7 @@ class DynamicObstacle:
         """Inverse of :meth:`to_dict`; unknown keys are errors naming ``where``."""
         from ros_jackal_ext.config import from_dict
 
-        return from_dict(_ObstacleFields, data, where=where).build()
-
-
-@dataclass(frozen=True)
-class _ObstacleFields:
-    """The typed mirror of DynamicObstacle that config.from_dict validates (JSON -> obstacle)."""
-
-    name: str
-    shape: str = "cylinder"
-    radius: float = 0.3
-    size_x: float = 0.5
-    size_y: float = 0.5
-    height: float = 1.0
-    motion: str = "bounce"
-    x: float = 0.0
-    y: float = 0.0
-    yaw: float = 0.0
-    speed: float = 0.0
-    heading: float = 0.0
-    turn_rate: float = 0.0
-    waypoints: tuple[tuple[float, float, float, float], ...] = ()
-    loop: bool = True
-    delay_start: float = 0.0
-    windows: tuple[tuple[float, float], ...] = ()
-    seed: int = 0
-
-    def build(self) -> DynamicObstacle:
-        kwargs = {f.name: getattr(self, f.name) for f in fields(self)}
-        return DynamicObstacle(**kwargs)
+        return from_dict(cls, data, where=where)
 
 
 class ObstacleState(NamedTuple):
