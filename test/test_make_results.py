@@ -58,3 +58,11 @@ def test_cells_count_successes_with_their_wilson_interval():
     assert module.collisions_cell(rows) == "0.40"
     assert module.pm([1.0, 2.0, 3.0]) == "2.0 ± 1.0"
     assert module.pm([]) == "-"
+
+
+def test_seed_rows_give_each_seed_and_the_mean_with_its_sd():
+    module = _module()
+    cases = [("clean", "heldout_worlds", ()), ("noisy", "heldout_worlds", ("--perturb", "x"))]
+    rows = module.seed_rows(cases, [[0.8, 0.7, 0.9], [0.5]])
+    assert rows == [["clean", "80 %", "70 %", "90 %", "80.0 ± 10.0 %"],
+                    ["noisy", "50 %", "50.0 %"]]
