@@ -96,3 +96,25 @@ def test_dynamic_config_env_runs() -> None:
             assert "dynamic_collision" in info
             if terminated or truncated:
                 break
+
+
+def test_non_extended_fast_pairs_the_fast_learner_with_the_non_extended_task() -> None:
+    """Experiment 1's fast pair differs only in the task: extended_fast's learner, actors and
+    window on td3_non_extended.yaml's env (worlds, seed, every env.kwargs value)."""
+    fast = load_run_config(configs_dir() / "td3_extended_fast.yaml")
+    task = load_run_config(configs_dir() / "td3_non_extended.yaml")
+    pair = load_run_config(configs_dir() / "td3_non_extended_fast.yaml")
+    assert pair.env == task.env
+    assert (pair.td3, pair.training, pair.actors) == (fast.td3, fast.training, fast.actors)
+    assert pair.env != fast.env
+
+
+def test_cli_overrides_set_seed_threads_and_budget_and_nothing_else() -> None:
+    config = load_run_config(configs_dir() / "td3_non_extended.yaml")
+    out = config.with_overrides(max_steps=500_000, seed=3, learner_threads=1)
+    assert (out.training.max_steps, out.training.torch_threads) == (500_000, 1)
+    assert (out.env.seed, out.td3.seed, out.seed) == (3, 3, 3)
+    assert out.with_overrides(max_steps=config.training.max_steps, seed=14,
+                              learner_threads=config.training.torch_threads) == config
+    with pytest.raises(Exception, match="torch_threads"):
+        config.with_overrides(learner_threads=0)

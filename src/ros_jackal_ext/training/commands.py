@@ -65,6 +65,9 @@ def _add_learner_options(parser: argparse.ArgumentParser) -> None:
                              "each seed gets its own default run folder")
     parser.add_argument("--max-steps", type=int, default=None,
                         help="override training.max_steps")
+    parser.add_argument("--learner-threads", type=int, default=None, metavar="N",
+                        help="override training.torch_threads: use 1 when other jobs share "
+                             "the cores (2 threads on 2 busy cores wait at every GEMM)")
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--resume", action="store_true",
                        help="continue the run in --buffer/--logdir from its latest checkpoint")
@@ -104,7 +107,8 @@ def _learner(args: argparse.Namespace) -> int:
 
     _setup_logging()
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
-                                                         num_actors=args.actors, seed=args.seed)
+                                                         num_actors=args.actors, seed=args.seed,
+                                                         learner_threads=args.learner_threads)
     check_run(config, where=args.config)
     logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
     flag = _StopFlag()
@@ -143,7 +147,8 @@ def _train(args: argparse.Namespace) -> int:
     from ros_jackal_ext.training.supervisor import Supervisor
 
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
-                                                         num_actors=args.actors, seed=args.seed)
+                                                         num_actors=args.actors, seed=args.seed,
+                                                         learner_threads=args.learner_threads)
     check_run(config, where=args.config)  # a bad world would crash-loop every actor
     buffer = _default_dir(args.config, args.buffer, "buffer", config.seed)
     logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
@@ -161,6 +166,8 @@ def _train(args: argparse.Namespace) -> int:
         learner_args += ["--actors", str(args.actors)]
     if args.seed is not None:
         learner_args += ["--seed", str(args.seed)]
+    if args.learner_threads is not None:
+        learner_args += ["--learner-threads", str(args.learner_threads)]
     if args.resume:
         learner_args.append("--resume")
     if args.init_from is not None:

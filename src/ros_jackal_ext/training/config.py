@@ -107,8 +107,9 @@ class RunConfig:
         return data
 
     def with_overrides(self, *, max_steps: int | None = None, num_actors: int | None = None,
-                       seed: int | None = None) -> RunConfig:
-        """A copy with the CLI's --max-steps, --actors and --seed applied (None: keep).
+                       seed: int | None = None, learner_threads: int | None = None) -> RunConfig:
+        """A copy with the CLI's --max-steps, --actors, --seed and --learner-threads applied
+        (None: keep).
 
         ``seed`` sets both ``env.seed`` (worlds, tasks, exploration) and ``td3.seed``
         (initialisation, replay sampling, target noise), so one number names a whole run.
@@ -120,7 +121,9 @@ class RunConfig:
             data["actors"]["num_actors"] = num_actors
         if seed is not None:
             data["env"]["seed"] = data["td3"]["seed"] = seed
-        return run_config_from_dict(data, where="--max-steps/--actors/--seed")
+        if learner_threads is not None:
+            data["training"]["torch_threads"] = learner_threads
+        return run_config_from_dict(data, where="--max-steps/--actors/--seed/--learner-threads")
 
     @property
     def seed(self) -> int:
