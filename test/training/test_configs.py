@@ -118,3 +118,10 @@ def test_cli_overrides_set_seed_threads_and_budget_and_nothing_else() -> None:
                               learner_threads=config.training.torch_threads) == config
     with pytest.raises(Exception, match="torch_threads"):
         config.with_overrides(learner_threads=0)
+
+
+def test_fast_radius2_variant_differs_only_in_the_success_radius() -> None:
+    fast = load_run_config(configs_dir() / "td3_extended_fast.yaml")
+    variant = load_run_config(configs_dir() / "td3_extended_fast_radius2.yaml")
+    assert variant.env.kwargs.pop("success_radius") == 2.0
+    assert variant == fast

@@ -1,0 +1,82 @@
+# The fast configuration with the thesis code's 2 m success radius (td3_extended_thesis_code.yaml
+# applies the same change to the thesis configuration). Issue 13's 95 % question: with the 0.5 m
+# radius no run reaches 95 % training success (docs/evaluation.md, "Why training success stalls
+# below 95 %"); this variant measures how much of the thesis's 95 % the radius explains, in
+# minutes instead of the thesis configuration's hours. Not a model for the test sets: the scorer
+# and evaluate keep the 0.5 m radius.
+# Run it with:  ros_jackal_ext train --config configs/td3_extended_fast_radius2.yaml --seed N
+env:
+  env_id: ros_jackal_ext/MotionControlContinuousLaser-v0
+  seed: 14                      # world order and episode resets (with actor id and episode)
+  worlds: [world_0.world, world_1.world, world_2.world, world_3.world, world_4.world,
+           world_5.world, world_6.world, world_7.world, world_8.world, world_9.world,
+           world_10.world, world_11.world, world_12.world, world_13.world, world_14.world,
+           world_15.world]
+  kwargs:
+    task: randomized            # a fresh start/goal pair every episode (thesis 3.1.1)
+    task_min_distance: 8.0      # m, start-goal distance
+    task_max_distance: 11.0     # m
+    task_clearance: 1.7         # m, from start and goal to every obstacle surface
+    success_radius: 2.0         # m, the thesis code's value (td3_extended_fast.yaml: 0.5 m)
+    max_step: 420               # steps (0.2 s each) before truncation
+    time_step: 0.2              # s per action (5 Hz)
+    slack_reward: 0.0
+    failure_reward: 0.0
+    success_reward: 20.0
+    collision_reward: -1.0
+    goal_reward: 1.0            # per metre of progress
+    max_collision: 1            # the first contact ends the episode
+    laser_clip: 5.0             # m
+    min_v: -1.0                 # m/s
+    max_v: 2.0                  # m/s
+    min_w: -3.14                # rad/s
+    max_w: 3.14                 # rad/s
+td3:
+  actor_lr: 3.0e-4              # thesis 1e-5: 30x, the usual TD3 rate (Fujimoto et al.); the
+                                # LayerNorms below keep it stable
+  critic_lr: 3.0e-4             # thesis 2e-5: 15x (1e-3 learnt as fast early, then stalled)
+  batch_size: 128
+  gamma: 0.99
+  tau: 0.005
+  policy_noise: 0.2             # target policy smoothing std (normalised action units)
+  noise_clip: 0.5
+  policy_freq: 2                # upstream update_actor_freq
+  n_step: 4
+  exploration_noise_start: 0.3  # thesis 0.1 -> 0.0999: wider exploration early finds detours
+  exploration_noise_end: 0.05   # (50 % success at 38-62k steps instead of 54-74k); linear over
+                                # max_steps, so 0.12 at 290k steps, where runs pass 90 %: the
+                                # success window is not flattered by less noise than the thesis's
+  hidden: 128                   # thesis 512: 128-wide networks learnt faster per step here
+                                # (256 and 512 with these rates started slower) and update 4x
+                                # faster
+  encoder_layers: 2
+  head_layers: 2
+  laser_pool: 4                 # thesis 1 (raw 720 beams): the nearest return of each 1.5 deg
+                                # sector, 184 inputs instead of 724 (no obstacle is averaged
+                                # away; 3 deg sectors narrowed gaps and passed 80 % later)
+  layer_norm: true              # thesis none: LayerNorm before every hidden ReLU (as DroQ and
+                                # CrossQ); without it, runs at these rates stalled near 65 %
+  stack_frame: 1
+  obs_dim: 724                  # 720 beams + goal (2) + last action (2): the env is unchanged
+  action_dim: 2
+  buffer_size: 800000           # transitions (observation rows)
+  bf16: false                   # thesis true: at 128 wide, casts cost more than bf16 saves
+  seed: 14
+training:
+  max_steps: 400000             # env steps (also the exploration schedule's length)
+  pre_collect: 4096             # env steps before the first update
+  collect_per_step: 1024        # thesis 4096: four times as many policy versions per env step
+  update_per_step: 256          # ... keeping the thesis's update-to-data ratio of 0.25
+  log_interval: 4               # iterations between TensorBoard writes (every 4,096 steps)
+  checkpoint_interval: 100      # iterations between checkpoints (about 100k env steps)
+  keep_checkpoints: 2
+  keep_policies: 3
+  stats_window: 300             # episodes in train/* statistics (as the thesis config)
+  world_stats_window: 20        # episodes per world in <world>/* statistics
+  torch_threads: 1              # thesis 2: small matrices gain nothing from a second thread,
+                                # which the actors then have
+actors:
+  num_actors: 6
+  max_pending: 2                # unread episodes per actor before it waits (as the thesis config)
+  torch_threads: 1
+  lockstep: false               # true: exact rounds, one config gives one run bit for bit
