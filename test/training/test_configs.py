@@ -125,3 +125,10 @@ def test_fast_radius2_variant_differs_only_in_the_success_radius() -> None:
     variant = load_run_config(configs_dir() / "td3_extended_fast_radius2.yaml")
     assert variant.env.kwargs.pop("success_radius") == 2.0
     assert variant == fast
+
+
+def test_barn_capped_differs_only_in_the_forward_speed_cap() -> None:
+    barn = load_run_config(configs_dir() / "td3_barn.yaml")
+    capped = load_run_config(configs_dir() / "td3_barn_capped.yaml")
+    assert (barn.env.kwargs.pop("max_v"), capped.env.kwargs.pop("max_v")) == (2.0, 1.2)
+    assert capped == barn
