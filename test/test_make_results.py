@@ -66,3 +66,23 @@ def test_seed_rows_give_each_seed_and_the_mean_with_its_sd():
     rows = module.seed_rows(cases, [[0.8, 0.7, 0.9], [0.5]])
     assert rows == [["clean", "80 %", "70 %", "90 %", "80.0 ± 10.0 %"],
                     ["noisy", "50 %", "50.0 %"]]
+
+
+def test_paired_table_counts_discordant_tasks_and_states_the_verdict():
+    module = _module()
+
+    def rows(successes):
+        return [{"path": f"p{i}", "success": "yes" if ok else "no",
+                 "score": "100.0" if ok else "0.0", "collisions": "0" if ok else "1"}
+                for i, ok in enumerate(successes)]
+
+    first, second = rows([True] * 12), rows([False] * 10 + [True] * 2)
+    lines = module.paired_table("T", ("a", "b"), [("set", first, second)])
+    assert lines[0] == "T (two-sided, paired by task):"
+    cells = [c.strip() for c in lines[-1].strip("|").split("|")]
+    assert cells[:3] == ["set", "12", "10 / 0"]
+    assert float(cells[3]) < 0.01  # exact McNemar: 2 * 0.5**10
+    assert cells[6] == "0.00 / 0.83"
+    assert cells[7] == "yes: success, score"
+    same = module.paired_table("T", ("a", "b"), [("set", first, first)])
+    assert same[-1].endswith("| no |")
