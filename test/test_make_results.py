@@ -35,6 +35,11 @@ def test_models_block_matches_the_cards(tmp_path):
 
 @pytest.mark.slow  # evaluates every seed model on three test sets (about a minute per model)
 def test_seed_study_block_matches_a_fresh_evaluation(tmp_path):
+    module = _module()
+    made_on = module.block_cpu((package_root() / "docs/evaluation.md").read_text(), "seeds")
+    if made_on != module.cpu_name():
+        pytest.skip(f"the block was generated on {made_on!r}, this is {module.cpu_name()!r}: "
+                    "other CPUs may end borderline runs otherwise (evaluation/machine.py)")
     done = _check("seeds", tmp_path=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
 
@@ -86,3 +91,12 @@ def test_paired_table_counts_discordant_tasks_and_states_the_verdict():
     assert cells[7] == "yes: success, score"
     same = module.paired_table("T", ("a", "b"), [("set", first, first)])
     assert same[-1].endswith("| no |")
+
+
+def test_evaluated_blocks_name_their_cpu(tmp_path):
+    module = _module()
+    text = "x\n<!-- make_results:seeds -->\nold\n<!-- /make_results:seeds -->\n"
+    assert module.block_cpu(text, "seeds") is None
+    out = module.replace_block(text, "seeds", [module.cpu_line(), "| t |"], tmp_path / "d.md")
+    assert module.block_cpu(out, "seeds") == module.cpu_name() != ""
+    assert module.block_cpu(out, "exp1") is None

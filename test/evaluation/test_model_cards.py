@@ -2,6 +2,7 @@
 
 import json
 import subprocess
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +11,8 @@ import yaml
 
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.model_card import (
+    EvaluationSummary,
+    ModelCard,
     ShipSettings,
     cast_policy_file,
     check_card,
@@ -22,6 +25,7 @@ from ros_jackal_ext.evaluation.model_card import (
     shipped_cards,
     summarize,
 )
+from ros_jackal_ext.evaluation.statistics import wilson_interval
 from ros_jackal_ext.paths import models_dir, package_root, resolve_model
 
 SHIPPED = shipped_cards()
@@ -108,8 +112,9 @@ def test_card_round_trip_on_a_tiny_model(run_logdir, tmp_path):
                       ev.planner)
     assert check_card(loaded, fresh) == []
     stale = type(fresh)(**{**fresh.__dict__, "mean_score": fresh.mean_score + 1.0})
+    assert ev.cpu == fresh.cpu != ""  # same machine: exact
     assert check_card(loaded, stale) == [f"evaluation.mean_score: card {ev.mean_score}, now "
-                                         f"{stale.mean_score}"]
+                                         f"{stale.mean_score} (tolerance 0.015)"]
     with pytest.raises(ConfigError, match=r"tiny\.yaml: --name: refusing to overwrite|"
                                           r"tiny\.safetensors: --name: refusing to overwrite"):
         ship_model(settings)
@@ -247,3 +252,31 @@ def test_seed_comes_from_the_runs_own_config(run_logdir, tmp_path):
     assert facts.seed == 3
     assert training_facts(run / "logs", config, seed=7, commit="abc").seed == 7
     assert facts.wall_time_s == 61.3  # the stop's checkpoint wins over progress.json's 70.0
+
+
+def _summary(successes: int, score: float, collisions: float, cpu: str) -> EvaluationSummary:
+    low, high = wilson_interval(successes, 10)
+    return EvaluationSummary(paths="configs/paths/race_thesis.yaml", n_tasks=10,
+                             successes=successes, success=successes / 10,
+                             success_ci95=(round(low, 4), round(high, 4)), mean_score=score,
+                             collisions=collisions, cpu=cpu)
+
+
+def test_card_check_is_exact_on_its_cpu_and_consistent_elsewhere():
+    """Another CPU may move a borderline run (machine.py), a model that lost its skill may not."""
+    card = ModelCard(name="m", weights="m.safetensors", dtype="fp32", sha256="0" * 64,
+                     training=None, evaluation=_summary(7, 68.19, 0.3, "x86_64 Intel Xeon"))
+    moved = _summary(6, 60.0, 0.4, "x86_64 AMD EPYC")  # seen between the two kinds
+    assert check_card(card, moved) == []
+    assert check_card(card, replace(moved, cpu="x86_64 Intel Xeon")) == [
+        "evaluation.successes: card 7, now 6",
+        "evaluation.mean_score: card 68.19, now 60.0 (tolerance 0.015)",
+        "evaluation.collisions: card 0.3, now 0.4 (tolerance 0.001)"]
+    broken = _summary(2, 20.0, 0.8, "x86_64 AMD EPYC")
+    problems = check_card(card, broken)
+    assert [p.split(":")[0] for p in problems] == ["evaluation.successes", "evaluation.mean_score",
+                                                   "evaluation.collisions"]
+    unrecorded = replace(card, evaluation=replace(card.evaluation, cpu=""))
+    assert check_card(unrecorded, moved) == []
+    assert check_card(unrecorded, replace(moved, mean_score=47.0)) == [
+        "evaluation.mean_score: card 68.19, now 47.0 (tolerance 20)"]

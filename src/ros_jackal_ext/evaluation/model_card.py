@@ -56,6 +56,7 @@ import numpy as np
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text
 from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.machine import cpu_name
 from ros_jackal_ext.evaluation.statistics import wilson_interval
 from ros_jackal_ext.paths import MODEL_SUFFIX, is_model_name, models_dir, package_root
 
@@ -98,6 +99,7 @@ class EvaluationSummary:
     collisions: float = spec(low=0.0, doc="mean contact events per task")
     preset: str = spec("thesis", doc="score preset: thesis | movebase")
     planner: str = spec("none", choices=("none", "global"), doc="evaluate --planner")
+    cpu: str = spec("", doc="CPU the evaluation ran on (machine.cpu_name); '' = not recorded")
 
 
 @dataclass(frozen=True)
@@ -210,21 +212,42 @@ def summarize(rows: Sequence[dict[str, str]], paths: str | Path, preset: str,
         success_ci95=(round(low, 4), round(high, 4)),
         mean_score=round(sum(float(r["score"]) for r in rows) / n, 2),
         collisions=round(sum(int(r["collisions"]) for r in rows) / n, 4),
-        preset=preset, planner=planner)
+        preset=preset, planner=planner, cpu=cpu_name())
 
 
 def check_card(card: ModelCard, fresh: EvaluationSummary) -> list[str]:
-    """Fields where a fresh evaluation disagrees with the card (empty: the card is current)."""
+    """Fields where a fresh evaluation disagrees with the card (empty: the card is current).
+
+    On the CPU the card was evaluated on, the evaluation must be the card's exactly (successes;
+    score and collisions to their rounding). On another CPU (or a card that names none) floating
+    point differs in the last bits and a few borderline runs may end otherwise
+    (:mod:`ros_jackal_ext.evaluation.machine`), so the fresh result must only be consistent with
+    the card: its success rate inside the card's Wilson 95 % interval, the mean score within two
+    tasks' worth (200 / n points) and the contacts within three per ten tasks (3 / n per task).
+    A model that changed or lost its skill still fails.
+    """
     stored = card.evaluation
     out = []
-    for name in ("paths", "n_tasks", "successes", "preset", "planner"):
+    for name in ("paths", "n_tasks", "preset", "planner"):
         if getattr(stored, name) != getattr(fresh, name):
             out.append(f"evaluation.{name}: card {getattr(stored, name)!r}, "
                        f"now {getattr(fresh, name)!r}")
-    for name, tol in (("mean_score", 0.015), ("collisions", 1e-3)):
+    n = stored.n_tasks
+    if stored.cpu and stored.cpu == fresh.cpu:
+        if stored.successes != fresh.successes:
+            out.append(f"evaluation.successes: card {stored.successes}, now {fresh.successes}")
+        tolerances = (("mean_score", 0.015), ("collisions", 1e-3))
+    else:
+        low, high = stored.success_ci95
+        if not low - 1e-9 <= fresh.successes / n <= high + 1e-9:
+            out.append(f"evaluation.successes: card {stored.successes} (95 % CI {low}-{high}), "
+                       f"now {fresh.successes} of {n} on {fresh.cpu!r} (card: "
+                       f"{stored.cpu or 'CPU not recorded'!r})")
+        tolerances = (("mean_score", 200 / n), ("collisions", 3 / n))
+    for name, tol in tolerances:
         if abs(getattr(stored, name) - getattr(fresh, name)) > tol:
             out.append(f"evaluation.{name}: card {getattr(stored, name)}, "
-                       f"now {getattr(fresh, name)}")
+                       f"now {getattr(fresh, name)} (tolerance {tol:g})")
     return out
 
 
@@ -302,7 +325,7 @@ _COMMENTS = {
     "successes": "tasks with success", "success_ci95": "Wilson 95 % interval",
     "mean_score": "thesis score (eqs. 4.3-4.7), mean over tasks",
     "collisions": "contact events per task", "preset": "score preset",
-    "planner": "evaluate --planner",
+    "planner": "evaluate --planner", "cpu": "CPU of the evaluation (exact checks need the same)",
 }
 
 
