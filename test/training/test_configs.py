@@ -36,9 +36,13 @@ def test_extended_config_is_the_thesis_run() -> None:
     assert config.env.kwargs["max_step"] == 420
 
 
-def test_thesis_code_variant_differs_only_in_the_success_radius() -> None:
-    text = load_run_config(configs_dir() / "td3_extended.yaml")
-    code = load_run_config(configs_dir() / "td3_extended_thesis_code.yaml")
+@pytest.mark.parametrize(("base", "variant"), [
+    ("td3_extended.yaml", "td3_extended_thesis_code.yaml"),
+    ("td3_extended_fast.yaml", "td3_extended_fast_radius2.yaml")])
+def test_radius_variant_differs_only_in_the_thesis_codes_success_radius(base: str,
+                                                                        variant: str) -> None:
+    text = load_run_config(configs_dir() / base)
+    code = load_run_config(configs_dir() / variant)
     assert code.env.kwargs.pop("success_radius") == 2.0
     assert code == text
 
@@ -118,13 +122,6 @@ def test_cli_overrides_set_seed_threads_and_budget_and_nothing_else() -> None:
                               learner_threads=config.training.torch_threads) == config
     with pytest.raises(Exception, match="torch_threads"):
         config.with_overrides(learner_threads=0)
-
-
-def test_fast_radius2_variant_differs_only_in_the_success_radius() -> None:
-    fast = load_run_config(configs_dir() / "td3_extended_fast.yaml")
-    variant = load_run_config(configs_dir() / "td3_extended_fast_radius2.yaml")
-    assert variant.env.kwargs.pop("success_radius") == 2.0
-    assert variant == fast
 
 
 def test_barn_capped_differs_only_in_the_forward_speed_cap() -> None:
