@@ -272,10 +272,10 @@ def test_card_check_is_exact_on_its_cpu_and_consistent_elsewhere():
         "evaluation.successes: card 7, now 6",
         "evaluation.mean_score: card 68.19, now 60.0 (tolerance 0.015)",
         "evaluation.collisions: card 0.3, now 0.4 (tolerance 0.001)"]
+    assert check_card(card, replace(moved, collisions=0.0)) == []  # contacts: same CPU only
     broken = _summary(2, 20.0, 0.8, "x86_64 AMD EPYC")
     problems = check_card(card, broken)
-    assert [p.split(":")[0] for p in problems] == ["evaluation.successes", "evaluation.mean_score",
-                                                   "evaluation.collisions"]
+    assert [p.split(":")[0] for p in problems] == ["evaluation.successes", "evaluation.mean_score"]
     unrecorded = replace(card, evaluation=replace(card.evaluation, cpu=""))
     assert check_card(unrecorded, moved) == []
     assert check_card(unrecorded, replace(moved, mean_score=47.0)) == [

@@ -222,9 +222,10 @@ def check_card(card: ModelCard, fresh: EvaluationSummary) -> list[str]:
     score and collisions to their rounding). On another CPU (or a card that names none) floating
     point differs in the last bits and a few borderline runs may end otherwise
     (:mod:`ros_jackal_ext.evaluation.machine`), so the fresh result must only be consistent with
-    the card: its success rate inside the card's Wilson 95 % interval, the mean score within two
-    tasks' worth (200 / n points) and the contacts within three per ten tasks (3 / n per task).
-    A model that changed or lost its skill still fails.
+    the card: its success rate inside the card's Wilson 95 % interval and the mean score within
+    two tasks' worth (200 / n points). Contacts are not compared there: one borderline run may
+    add or drop several (``dynamic_s2`` went from 0.5 to 0.1 per task on race_thesis), and the
+    score already charges them. A model that changed or lost its skill still fails.
     """
     stored = card.evaluation
     out = []
@@ -243,7 +244,7 @@ def check_card(card: ModelCard, fresh: EvaluationSummary) -> list[str]:
             out.append(f"evaluation.successes: card {stored.successes} (95 % CI {low}-{high}), "
                        f"now {fresh.successes} of {n} on {fresh.cpu!r} (card: "
                        f"{stored.cpu or 'CPU not recorded'!r})")
-        tolerances = (("mean_score", 200 / n), ("collisions", 3 / n))
+        tolerances = (("mean_score", 200 / n),)
     for name, tol in tolerances:
         if abs(getattr(stored, name) - getattr(fresh, name)) > tol:
             out.append(f"evaluation.{name}: card {getattr(stored, name)}, "

@@ -108,8 +108,7 @@ class RunConfig:
 
     def with_overrides(self, *, max_steps: int | None = None, num_actors: int | None = None,
                        seed: int | None = None, learner_threads: int | None = None) -> RunConfig:
-        """A copy with the CLI's --max-steps, --actors, --seed and --learner-threads applied
-        (None: keep).
+        """A copy with the CLI's --max-steps, --actors, --seed and --learner-threads (None: keep).
 
         ``seed`` sets both ``env.seed`` (worlds, tasks, exploration) and ``td3.seed``
         (initialisation, replay sampling, target noise), so one number names a whole run.
