@@ -237,7 +237,7 @@ def check_card(card: ModelCard, fresh: EvaluationSummary) -> list[str]:
     if stored.cpu and stored.cpu == fresh.cpu:
         if stored.successes != fresh.successes:
             out.append(f"evaluation.successes: card {stored.successes}, now {fresh.successes}")
-        tolerances = (("mean_score", 0.015), ("collisions", 1e-3))
+        tolerances: tuple[tuple[str, float], ...] = (("mean_score", 0.015), ("collisions", 1e-3))
     else:
         low, high = stored.success_ci95
         if not low - 1e-9 <= fresh.successes / n <= high + 1e-9:
