@@ -25,7 +25,7 @@ def _module():
 def _check(*sections: str, tmp_path: Path) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, str(SCRIPT), "--check", "--only", *sections,
                            "--eval-dir", str(tmp_path)], capture_output=True, text=True,
-                          timeout=900, check=False)
+                          timeout=2300, check=False)
 
 
 def test_models_block_matches_the_cards(tmp_path):
@@ -33,7 +33,8 @@ def test_models_block_matches_the_cards(tmp_path):
     assert done.returncode == 0, done.stdout + done.stderr
 
 
-@pytest.mark.slow  # evaluates every seed model on three test sets (about a minute per model)
+@pytest.mark.slow  # evaluates every seed model on three test sets (1-3 minutes per model)
+@pytest.mark.timeout(2400)  # six seed models; a non-extended one drives many tasks to the limit
 def test_seed_study_block_matches_a_fresh_evaluation(tmp_path):
     module = _module()
     made_on = module.block_cpu((package_root() / "docs/evaluation.md").read_text(), "seeds")
