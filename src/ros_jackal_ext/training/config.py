@@ -204,6 +204,47 @@ def check_run(config: RunConfig, *, where: str | Path) -> None:
     check_memory(config, where=where)
 
 
+BASE_KEY = "base"
+"""Top-level key naming the config a config varies (a path relative to the file)."""
+
+
 def load_run_config(path: str | Path) -> RunConfig:
-    """Read and validate a run config YAML (errors name the file and the key)."""
-    return run_config_from_dict(load_yaml(path), where=path)
+    """Read and validate a run config YAML (errors name the file and the key).
+
+    A config may start from another: ``base: td3_barn.yaml`` takes every value of that file
+    (itself possibly based on a third) and the rest of this file overrides it, mappings key by
+    key and anything else (lists such as ``env.worlds`` included) whole. A variant then states
+    only what it changes, so it cannot drift from its base.
+    """
+    return run_config_from_dict(_resolved_yaml(Path(path), ()), where=path)
+
+
+def _resolved_yaml(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
+    """The mapping of ``path`` over its ``base`` chain (``chain``: the files that led here)."""
+    data = load_yaml(path)
+    if BASE_KEY not in data:
+        return data
+    base = data.pop(BASE_KEY)
+    if not isinstance(base, str) or not base:
+        msg = f"expected the file name of another run config, got {base!r}"
+        raise ConfigError(msg, where=path, field=BASE_KEY)
+    base_path = path.parent / base
+    seen = (*chain, path.resolve())
+    if base_path.resolve() in seen:
+        msg = f"expected a chain of configs without a cycle, got {base!r} again"
+        raise ConfigError(msg, where=path, field=BASE_KEY)
+    if not base_path.exists():
+        msg = f"expected an existing run config, got {base!r} (no {base_path})"
+        raise ConfigError(msg, where=path, field=BASE_KEY)
+    return _merged(_resolved_yaml(base_path, seen), data)
+
+
+def _merged(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``override`` on top: mappings merge key by key, other values replace."""
+    out = dict(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = _merged(out[key], value)
+        else:
+            out[key] = value
+    return out
