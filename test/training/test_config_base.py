@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -64,7 +65,7 @@ def test_a_bad_base_names_the_file_and_the_key(tmp_path: Path, text: str, expect
 def test_a_two_file_cycle_is_an_error_not_a_recursion(tmp_path: Path) -> None:
     write(tmp_path, "a.yaml", "base: b.yaml\n")
     b = write(tmp_path, "b.yaml", "base: a.yaml\n")
-    with pytest.raises(ConfigError, match="without a cycle, got 'b.yaml' again"):
+    with pytest.raises(ConfigError, match=re.escape("without a cycle, got 'b.yaml' again")):
         load_run_config(b)
 
 
