@@ -130,6 +130,25 @@ def test_collision_ends_the_episode_with_collision_and_failure_terms(wall_world)
     assert reward == pytest.approx(progress - 3.0 - 7.0)
 
 
+def test_clearance_term_charges_the_nearest_return_inside_its_distance(wall_world):
+    # The robot faces the wall (face at x = 3) and stops; the laser is 0.12 m ahead of base_link.
+    kw = {"init": (2.6, 0.0, 0.0), "goal": (2.6, 1.0, 0.0), "goal_reward": 0.0}
+    plain, charged = _fixed(wall_world, **kw), _fixed(wall_world, **kw, clearance_reward=-2.0,
+                                                       clearance_distance=0.4)
+    for env in (plain, charged):
+        env.reset(seed=0)
+    _, base, *_ = plain.step(STOP)
+    _, reward, terminated, *_ = charged.step(STOP)
+    nearest = 3.0 - 2.6 - 0.12
+    assert not terminated
+    assert base == 0.0
+    assert reward == pytest.approx(-2.0 * (1 - nearest / 0.4), abs=1e-4)
+    far = _fixed(wall_world, init=(0.0, 0.0, 0.0), goal=(0.0, 1.0, 0.0), goal_reward=0.0,
+                 clearance_reward=-2.0, clearance_distance=0.4)
+    far.reset(seed=0)
+    assert far.step(STOP)[1] == 0.0
+
+
 def test_max_collision_counts_contact_events_not_steps(wall_world):
     env = _fixed(wall_world, init=(2.6, 0.0, 0.0), goal=(2.4, 0.0, 0.0), max_collision=2,
                  collision_reward=-3.0, failure_reward=-7.0)

@@ -38,6 +38,11 @@ class EnvConfig:
     success_reward: float = spec(20.0, doc="reward on reaching the goal")
     collision_reward: float = spec(-1.0, doc="reward on a step that touched an obstacle")
     goal_reward: float = spec(1.0, doc="reward per metre of progress towards the goal")
+    clearance_reward: float = spec(0.0, doc="reward per step at zero laser range, growing "
+                                   "linearly from 0 at clearance_distance (0: eq. 4.1 as is)",
+                                   high=0.0)
+    clearance_distance: float = spec(0.3, doc="laser range below which clearance_reward is "
+                                     "charged (m)", low=0.0, low_open=True)
     max_collision: int = spec(1, doc="contact events that terminate the episode", low=1)
     laser_clip: float = spec(5.0, doc="ranges beyond this read as this (m)", low=0.0,
                              low_open=True)

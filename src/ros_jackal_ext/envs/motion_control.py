@@ -13,7 +13,7 @@ from ros_jackal_ext.envs.backends import Backend, Transition, make_backend
 from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
 from ros_jackal_ext.envs.env_config import EnvConfig, env_config
 from ros_jackal_ext.envs.observation import build_observation, observation_space
-from ros_jackal_ext.envs.reward import Reward
+from ros_jackal_ext.envs.reward import Reward, nearest_range
 from ros_jackal_ext.envs.tasks import RandomTask, fixed_task
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.paths import worlds_dir
@@ -63,7 +63,9 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
     ## Rewards
     Thesis eq. 4.1, per step (:class:`~.reward.Reward`):
     ``slack + goal_reward * progress + collision_reward * 1[collided]
-    + success_reward * 1[success] + failure_reward * 1[ended without success]``.
+    + success_reward * 1[success] + failure_reward * 1[ended without success]``, plus
+    ``clearance_reward * max(0, 1 - nearest range / clearance_distance)`` (0 by default; not the
+    thesis's).
 
     ## Starting State
     ``task="fixed"``: init_position -> init_position + goal_position. ``task="randomized"``:
@@ -104,7 +106,8 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         self.action_space = gym.spaces.Box(low, high, dtype=np.float32)
         self.observation_space = observation_space()
         self._reward = Reward(cfg.slack_reward, cfg.goal_reward, cfg.collision_reward,
-                              cfg.success_reward, cfg.failure_reward)
+                              cfg.success_reward, cfg.failure_reward, cfg.clearance_reward,
+                              cfg.clearance_distance)
         self._tasks: dict[str, RandomTask] = {}
         self._world_labels: dict[str, str] = {}
         self._world: World | None = None
@@ -179,7 +182,8 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         success = distance < cfg.success_radius
         terminated = success or transition.collision_count >= cfg.max_collision
         truncated = not terminated and self._steps >= cfg.max_step
-        reward = self._reward(progress, transition.collided, success, terminated or truncated)
+        reward = self._reward(progress, transition.collided, success, terminated or truncated,
+                              nearest_range(transition.scan))
         if self.render_mode is not None:
             self._trajectory.append((pose.x, pose.y))
         obs = build_observation(cfg, transition.scan, *self._believed(transition), v, w)

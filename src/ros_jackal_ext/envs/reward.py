@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
-__all__ = ["Reward"]
+import numpy as np
+
+__all__ = ["Reward", "nearest_range"]
 
 
 @dataclass(frozen=True)
@@ -12,12 +15,19 @@ class Reward:
     """The reward terms' weights, and the sum of the terms a step earned.
 
     ``r = slack + goal * progress + collision * 1[collided] + success * 1[success]
-    + failure * 1[episode ends without success]``.
+    + failure * 1[episode ends without success]
+    + clearance * max(0, 1 - nearest / clearance_distance)``.
 
     ``progress`` is how many metres closer to the goal the step brought the robot (negative when
     moving away). "Ends" covers both termination and the max_step time limit, as upstream.
     The thesis text quotes slack -0.1 and failure -10; its code and ros_jackal's configs, whose
     values are our defaults, use 0 and 0.
+
+    The clearance term is not the thesis's (its weight defaults to 0, which leaves eq. 4.1 as it
+    is). It charges a step for the nearest laser return inside ``clearance_distance``, linearly
+    from 0 at that distance to ``clearance`` at the sensor: the BARN model's failures are
+    collisions in dense clusters that the contact penalty teaches only after the contact, which
+    ends the episode, while the scan shows the approach on every step before it.
     """
 
     slack: float = 0.0
@@ -25,10 +35,20 @@ class Reward:
     collision: float = -1.0
     success: float = 20.0
     failure: float = 0.0
+    clearance: float = 0.0
+    clearance_distance: float = 0.3
+    """m from the laser: within it the clearance term grows (the Jackal's sides are 0.22 m
+    from its centre line)."""
 
-    def __call__(self, progress: float, collided: bool, success: bool, ended: bool) -> float:
-        """The step's reward; failure is paid only when the episode ends without success."""
+    def __call__(self, progress: float, collided: bool, success: bool, ended: bool,
+                 nearest: float = math.inf) -> float:
+        """The step's reward; failure is paid only when the episode ends without success.
+
+        ``nearest`` is the shortest laser range of the step (m; inf when nothing is seen).
+        """
         reward = self.slack + self.goal * progress
+        if self.clearance and nearest < self.clearance_distance:
+            reward += self.clearance * (1.0 - max(nearest, 0.0) / self.clearance_distance)
         if collided:
             reward += self.collision
         if success:
@@ -36,3 +56,9 @@ class Reward:
         elif ended:
             reward += self.failure
         return reward
+
+
+def nearest_range(scan: np.ndarray) -> float:
+    """The shortest finite range of a scan (m); inf when every beam is a dropout (inf or NaN)."""
+    finite = scan[np.isfinite(scan)]
+    return float(finite.min()) if finite.size else math.inf
