@@ -1,7 +1,7 @@
-# Model card of barn_s2.safetensors, written by `ros_jackal_ext model card` from "runs/td3_barn/seed_2/logs".
+# Model card of barn_400k_s2.safetensors, written by `ros_jackal_ext model card` from "runs/td3_barn/seed_2/logs".
 # The card test (test/evaluation/test_model_cards.py) re-evaluates `evaluation` on its test set.
-name: "barn_s2"
-weights: "barn_s2.safetensors"  # file beside this card
+name: "barn_400k_s2"
+weights: "barn_400k_s2.safetensors"  # file beside this card
 dtype: "fp32"  # storage dtype of the weights (loaded as fp32)
 sha256: "3f21594a2640c83249987842be145699ed53875821051b3b933e352d2e89cfb9"  # of the weights file
 training:
@@ -33,5 +33,5 @@ evaluation:
   collisions: 0.1  # contact events per task
   preset: "thesis"  # score preset
   planner: "none"  # evaluate --planner
-description: "td3_barn.yaml seed 2: the BARN Challenge protocol's task in 200 challenge-like worlds; --model barn+dwa adds the DWA safety shield"
+description: "td3_barn.yaml seed 2: the BARN Challenge protocol's task in 200 challenge-like worlds; --model barn_400k_s2+dwa adds the DWA safety shield"
 cast_max_action_error: 0.0  # normalised action units, vs fp32

@@ -1,7 +1,7 @@
-# Model card of barn_s1.safetensors, written by `ros_jackal_ext model card` from "runs/td3_barn/seed_1/logs".
+# Model card of barn_400k_s1.safetensors, written by `ros_jackal_ext model card` from "runs/td3_barn/seed_1/logs".
 # The card test (test/evaluation/test_model_cards.py) re-evaluates `evaluation` on its test set.
-name: "barn_s1"
-weights: "barn_s1.safetensors"  # file beside this card
+name: "barn_400k_s1"
+weights: "barn_400k_s1.safetensors"  # file beside this card
 dtype: "fp32"  # storage dtype of the weights (loaded as fp32)
 sha256: "fd7f7166a309e7281d4b395c72b1f8933681a1db8f74d69a87a536b0a29f8b1a"  # of the weights file
 training:
@@ -33,5 +33,5 @@ evaluation:
   collisions: 0.3  # contact events per task
   preset: "thesis"  # score preset
   planner: "none"  # evaluate --planner
-description: "td3_barn.yaml seed 1: the BARN Challenge protocol's task in 200 challenge-like worlds; --model barn_s1+dwa adds the DWA safety shield"
+description: "td3_barn.yaml seed 1: the BARN Challenge protocol's task in 200 challenge-like worlds; --model barn_400k_s1+dwa adds the DWA safety shield"
 cast_max_action_error: 0.0  # normalised action units, vs fp32
