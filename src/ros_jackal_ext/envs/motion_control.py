@@ -182,8 +182,9 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         success = distance < cfg.success_radius
         terminated = success or transition.collision_count >= cfg.max_collision
         truncated = not terminated and self._steps >= cfg.max_step
+        nearest = nearest_range(transition.scan) if self._reward.clearance else math.inf
         reward = self._reward(progress, transition.collided, success, terminated or truncated,
-                              nearest_range(transition.scan))
+                              nearest)
         if self.render_mode is not None:
             self._trajectory.append((pose.x, pose.y))
         obs = build_observation(cfg, transition.scan, *self._believed(transition), v, w)
