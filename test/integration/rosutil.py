@@ -67,6 +67,25 @@ def wait_for_service(name: str, timeout: float = 60.0) -> None:
     rospy.wait_for_service(name, timeout=timeout)
 
 
+def service_pid(name: str) -> int | None:
+    """The pid of the node the master names as ``name``'s provider now (None: none or gone)."""
+    import xmlrpc.client
+
+    import rosgraph
+
+    master = rosgraph.Master("/rosutil")
+    try:
+        _, _, services = master.getSystemState()
+        nodes = next((providers for service, providers in services if service == name), [])
+        if not nodes:
+            return None
+        api = xmlrpc.client.ServerProxy(master.lookupNode(nodes[0]))
+        code, _, pid = api.getPid("/rosutil")
+    except (OSError, rosgraph.MasterError, xmlrpc.client.Error):
+        return None
+    return int(pid) if code == 1 else None
+
+
 def descendants(pid: int) -> list[int]:
     """All live descendants of ``pid``, from /proc (roslaunch puts each node in its own session,
     so process groups do not find them)."""

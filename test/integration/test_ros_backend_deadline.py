@@ -7,7 +7,7 @@ import signal
 import time
 
 import pytest
-from rosutil import descendants, wait_for_service
+from rosutil import descendants, service_pid, wait_for_service, wait_until
 
 from ros_jackal_ext.errors import SimulatorError
 from ros_jackal_ext.ros.ros_backend import RosBackend
@@ -20,6 +20,9 @@ pytestmark = pytest.mark.ros
 def test_a_stopped_sim_node_is_a_simulator_error_within_the_deadline(launch) -> None:
     proc = launch("sim.launch", world="world_3", realtime="false", lockstep_period=0.2)
     wait_for_service("/gazebo/unpause_physics")
+    # The master may still name an earlier module's node for a moment: stop the one that serves.
+    assert wait_until(lambda: service_pid("/gazebo/unpause_physics") in descendants(proc.pid),
+                      30.0), "the launched sim node never became /gazebo/unpause_physics' provider"
     backend = RosBackend(mode="connect", timeout_s=2.0)
     stopped = [proc.pid, *descendants(proc.pid)]
     try:
