@@ -149,6 +149,31 @@ def test_clearance_term_charges_the_nearest_return_inside_its_distance(wall_worl
     assert far.step(STOP)[1] == 0.0
 
 
+def test_safety_margin_ends_the_episode_as_a_contact_before_one(wall_world):
+    # Facing the wall (face at x = 3) from 2.6: the front edge (0.254 m ahead) is 0.146 m off.
+    kw = {"init": (2.6, 0.0, 0.0), "goal": (2.6, 1.0, 0.0), "goal_reward": 0.0,
+          "collision_reward": -3.0}
+    plain = _fixed(wall_world, **kw)
+    plain.reset(seed=0)
+    _, base, terminated, _, info = plain.step(STOP)
+    assert (base, terminated) == (0.0, False)
+    assert "margin_breach" not in info  # off by default: the info is what it always was
+    inside = _fixed(wall_world, **kw, safety_margin=0.15)
+    inside.reset(seed=0)
+    _, reward, terminated, truncated, info = inside.step(STOP)
+    assert terminated
+    assert not truncated
+    assert info["margin_breach"]
+    assert not info["collided"]
+    assert reward == pytest.approx(-3.0)
+    outside = _fixed(wall_world, **kw, safety_margin=0.14)
+    outside.reset(seed=0)
+    _, reward, terminated, _, info = outside.step(STOP)
+    assert (reward, terminated, info["margin_breach"]) == (0.0, False, False)
+    with pytest.raises(ConfigError, match="safety_margin"):
+        _fixed(wall_world, **kw, safety_margin=-0.1)
+
+
 def test_max_collision_counts_contact_events_not_steps(wall_world):
     env = _fixed(wall_world, init=(2.6, 0.0, 0.0), goal=(2.4, 0.0, 0.0), max_collision=2,
                  collision_reward=-3.0, failure_reward=-7.0)

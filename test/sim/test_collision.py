@@ -7,6 +7,7 @@ from shapely.geometry import Point, Polygon
 from ros_jackal_ext.sim.collision import (
     compile_world,
     footprint_corners,
+    footprint_gap,
     footprint_separation,
     rect_circle_separation,
     rect_rect_separation,
@@ -79,3 +80,21 @@ def test_footprint_separation_over_a_world():
     assert footprint_separation(compiled, Pose2D(0.0, 0.0, 0.0), HL, HW,
                                 skin=1.0) == pytest.approx(0.535 - 0.0)
     assert footprint_separation(compiled, Pose2D(0.7, 0.0, 0.0), HL, HW) < 0
+
+
+def test_footprint_gap_matches_shapely_over_poses_and_points():
+    rng = np.random.default_rng(5)
+    points = rng.uniform(-1.5, 1.5, (40, 2))
+    x, y = rng.uniform(-0.5, 0.5, (2, 3, 4))  # a [3, 4] grid of poses
+    yaw = rng.uniform(-math.pi, math.pi, (3, 4))
+    gap = footprint_gap(points, x, y, yaw, HL, HW)
+    assert gap.shape == (3, 4)
+    for i, j in np.ndindex(3, 4):
+        foot = _footprint(Pose2D(x[i, j], y[i, j], yaw[i, j]))
+        expected = min(foot.distance(Point(*p)) for p in points)  # 0 inside, as shapely
+        assert gap[i, j] == pytest.approx(expected, abs=1e-12)
+    assert footprint_gap(points[:1] * 0.0, np.zeros(()), np.zeros(()), np.zeros(()), HL,
+                         HW) == 0.0  # base_link itself is inside
+    none = footprint_gap(np.empty((0, 2)), x, y, yaw, HL, HW)
+    assert none.shape == (3, 4)
+    assert np.isinf(none).all()

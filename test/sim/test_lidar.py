@@ -201,3 +201,15 @@ def test_matches_shapely_reference_in_project_worlds(index):
 def test_sensor_pose_is_ahead_of_base_link():
     s = sensor_pose(Pose2D(1.0, 2.0, math.pi / 2), LIDAR)
     assert (s.x, s.y, s.yaw) == pytest.approx((1.0, 2.12, math.pi / 2))
+
+
+def test_base_points_are_the_near_returns_in_the_base_frame():
+    ranges = np.full(LIDAR.num_beams, LIDAR.range_max)
+    ranges[[0, 359, 500, 719]] = [0.5, 1.0, np.inf, 2.0]
+    ranges[600] = np.nan
+    points = LIDAR.base_points(ranges, below=1.5)
+    angles = LIDAR.angles()
+    expected = [(LIDAR.mount_x + r * math.cos(a), LIDAR.mount_y + r * math.sin(a))
+                for r, a in ((0.5, angles[0]), (1.0, angles[359]))]
+    np.testing.assert_allclose(points, expected, atol=1e-12)
+    assert LIDAR.base_points(ranges, below=0.5).shape == (0, 2)  # strictly nearer

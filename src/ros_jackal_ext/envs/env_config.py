@@ -43,6 +43,11 @@ class EnvConfig:
                                    high=0.0)
     clearance_distance: float = spec(0.3, doc="laser range below which clearance_reward is "
                                      "charged (m)", low=0.0, low_open=True)
+    safety_margin: float = spec(0.0, doc="m: a step whose scan shows a return this close to "
+                                "the footprint ends the episode as a contact would (0: off)",
+                                low=0.0)
+    """Training only (the evaluation env never sets it): the BARN model's failures clip a
+    cylinder at speed, and a contact that ends the episode at a margin teaches it to keep one."""
     max_collision: int = spec(1, doc="contact events that terminate the episode", low=1)
     laser_clip: float = spec(5.0, doc="ranges beyond this read as this (m)", low=0.0,
                              low_open=True)

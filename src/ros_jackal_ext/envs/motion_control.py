@@ -17,8 +17,11 @@ from ros_jackal_ext.envs.reward import Reward, nearest_range
 from ros_jackal_ext.envs.tasks import RandomTask, fixed_task
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.paths import worlds_dir
+from ros_jackal_ext.sim.collision import footprint_gap
 from ros_jackal_ext.sim.dynamic import DynamicObstacle
 from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.kinematics import JackalConfig
+from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.randomization import Imperfections
 from ros_jackal_ext.sim.scenario import Scenario
 
@@ -74,7 +77,9 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
     (:mod:`~.tasks`). The world is drawn uniformly from ``worlds`` at every reset.
 
     ## Episode End
-    terminated: distance to goal < success_radius, or contact events >= max_collision.
+    terminated: distance to goal < success_radius, or contact events >= max_collision, or
+    (with ``safety_margin`` > 0, for training) a return within the margin of the footprint,
+    which also earns collision_reward and is reported as ``info["margin_breach"]``.
     truncated: max_step steps (never terminated, so learners can bootstrap).
 
     ## Arguments
@@ -108,6 +113,7 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         self._reward = Reward(cfg.slack_reward, cfg.goal_reward, cfg.collision_reward,
                               cfg.success_reward, cfg.failure_reward, cfg.clearance_reward,
                               cfg.clearance_distance)
+        self._robot, self._lidar = JackalConfig(), LidarConfig()  # for safety_margin
         self._tasks: dict[str, RandomTask] = {}
         self._world_labels: dict[str, str] = {}
         self._world: World | None = None
@@ -180,15 +186,32 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         distance = math.hypot(dx, dy)
         progress, self._distance = self._distance - distance, distance
         success = distance < cfg.success_radius
-        terminated = success or transition.collision_count >= cfg.max_collision
+        breach = cfg.safety_margin > 0.0 and self._breaches_margin(transition.scan)
+        terminated = success or breach or transition.collision_count >= cfg.max_collision
         truncated = not terminated and self._steps >= cfg.max_step
         nearest = nearest_range(transition.scan) if self._reward.clearance else math.inf
-        reward = self._reward(progress, transition.collided, success, terminated or truncated,
-                              nearest)
+        reward = self._reward(progress, transition.collided or breach, success,
+                              terminated or truncated, nearest)
         if self.render_mode is not None:
             self._trajectory.append((pose.x, pose.y))
         obs = build_observation(cfg, transition.scan, *self._believed(transition), v, w)
-        return obs, reward, terminated, truncated, self._info(transition, dx, dy, success)
+        info = self._info(transition, dx, dy, success)
+        if cfg.safety_margin > 0.0:
+            info["margin_breach"] = breach
+        return obs, reward, terminated, truncated, info
+
+    def _breaches_margin(self, scan: np.ndarray) -> bool:
+        """Whether a return lies within ``safety_margin`` of the footprint.
+
+        The geometry is the Jackal's and its default laser's: the env models that robot on
+        either backend.
+        """
+        margin, robot, lidar = self.config.safety_margin, self._robot, self._lidar
+        reach = robot.radius + margin + math.hypot(lidar.mount_x, lidar.mount_y)
+        points = lidar.base_points(scan, reach)
+        zero = np.zeros(())
+        gap = footprint_gap(points, zero, zero, zero, robot.half_length, robot.half_width)
+        return bool(gap < margin)
 
     def render(self) -> np.ndarray | None:
         """A uint8 (480, 480, 3) top-down frame of the episode so far (None without render_mode).

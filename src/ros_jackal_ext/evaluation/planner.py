@@ -55,6 +55,7 @@ from ros_jackal_ext.config import spec
 from ros_jackal_ext.envs.observation import GOAL_SCALE, NUM_BEAMS
 from ros_jackal_ext.rl_algos.nets import NetSizes
 from ros_jackal_ext.rl_algos.serialize import Policy, load_policy
+from ros_jackal_ext.sim.collision import footprint_gap
 from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig, sensor_pose
@@ -285,10 +286,7 @@ class DwaPolicy:
                  lidar: LidarConfig | None = None) -> None:
         self.config = config or DwaConfig()
         self.robot = robot or JackalConfig()
-        lidar = lidar or LidarConfig()
-        angles = lidar.angles()
-        self._beam = np.stack([np.cos(angles), np.sin(angles)], axis=1)  # [beams, 2]
-        self._mount = np.array([lidar.mount_x, lidar.mount_y])
+        self._lidar = lidar or LidarConfig()
         cfg = self.config
         steps = max(1, round(cfg.horizon_s / cfg.rollout_dt))
         self._times = cfg.rollout_dt * np.arange(1, steps + 1)  # [T]
@@ -298,8 +296,7 @@ class DwaPolicy:
         cfg = self.config
         obs = np.asarray(obs, dtype=np.float64).reshape(-1)[-(NUM_BEAMS + 4):]
         ranges = (obs[:NUM_BEAMS] + 1.0) * 0.5 * cfg.laser_clip
-        hits = ranges < cfg.laser_clip - 1e-3
-        points = self._mount + ranges[hits, None] * self._beam[hits]
+        points = self._lidar.base_points(ranges, cfg.laser_clip - 1e-3)
         goal = GOAL_SCALE * (obs[NUM_BEAMS:NUM_BEAMS + 2] + 1.0)
         v0 = cfg.min_v + (obs[NUM_BEAMS + 2] + 1.0) * 0.5 * (cfg.max_v - cfg.min_v)
         w0 = cfg.min_w + (obs[NUM_BEAMS + 3] + 1.0) * 0.5 * (cfg.max_w - cfg.min_w)
@@ -339,16 +336,8 @@ class DwaPolicy:
     def _clearance(self, points: np.ndarray, x: np.ndarray, y: np.ndarray,
                    yaw: np.ndarray) -> np.ndarray:
         """Least distance from the footprint at any rolled-out pose to any return, per arc."""
-        if not len(points):
-            return np.full(x.shape[0], np.inf)
-        dx = points[None, None, :, 0] - x[..., None]  # [M, T, P]
-        dy = points[None, None, :, 1] - y[..., None]
-        c, s = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
-        along = np.abs(c * dx + s * dy) - self.robot.half_length
-        across = np.abs(c * dy - s * dx) - self.robot.half_width
-        gap = np.hypot(np.maximum(along, 0.0), np.maximum(across, 0.0))
-        gap = np.where((along < 0.0) & (across < 0.0), 0.0, gap)
-        near: np.ndarray = gap.min(axis=(1, 2))
+        gap = footprint_gap(points, x, y, yaw, self.robot.half_length, self.robot.half_width)
+        near: np.ndarray = gap.min(axis=1)  # [M, T] -> [M]
         return near
 
     def _recover(self, points: np.ndarray, goal: np.ndarray) -> np.ndarray:

@@ -17,7 +17,8 @@ from numba import njit
 
 from ros_jackal_ext.sim.geometry import Pose2D, World
 
-__all__ = ["CompiledWorld", "compile_world", "footprint_corners", "footprint_separation"]
+__all__ = ["CompiledWorld", "compile_world", "footprint_corners", "footprint_gap",
+           "footprint_separation"]
 
 BOX_FIELDS = 6
 """Columns of CompiledWorld.boxes: cx, cy, cos(yaw), sin(yaw), half_x, half_y."""
@@ -58,6 +59,28 @@ def footprint_corners(pose: Pose2D, half_length: float, half_width: float) -> np
                       [half_length, half_width], [-half_length, half_width]])
     corners: np.ndarray = local @ np.array([[c, s], [-s, c]]) + np.array([pose.x, pose.y])
     return corners
+
+
+def footprint_gap(points: np.ndarray, x: np.ndarray, y: np.ndarray, yaw: np.ndarray,
+                  half_length: float, half_width: float) -> np.ndarray:
+    """Least distance from the footprint at each pose to any of ``points`` (m; 0 inside it).
+
+    ``points`` [P, 2] and the poses (``x``, ``y``, ``yaw``, any one shape S) share one frame
+    (the base frame of the scan that saw the points, for the DWA and the env's safety margin);
+    the result has shape S, ``inf`` everywhere without points. Vectorised numpy: the callers
+    hand it many poses or many points at once, where a numba loop gains nothing.
+    """
+    if not len(points):
+        return np.full(np.shape(x), np.inf)
+    dx = points[:, 0] - np.asarray(x)[..., None]  # [*S, P]
+    dy = points[:, 1] - np.asarray(y)[..., None]
+    c, s = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
+    along = np.abs(c * dx + s * dy) - half_length
+    across = np.abs(c * dy - s * dx) - half_width
+    gap = np.hypot(np.maximum(along, 0.0), np.maximum(across, 0.0))
+    gap = np.where((along < 0.0) & (across < 0.0), 0.0, gap)
+    nearest: np.ndarray = gap.min(axis=-1)
+    return nearest
 
 
 def footprint_separation(compiled: CompiledWorld, pose: Pose2D, half_length: float,

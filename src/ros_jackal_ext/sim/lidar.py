@@ -70,6 +70,19 @@ class LidarConfig:
         """Beam angles in the sensor frame (rad), float64 (num_beams,)."""
         return self.angle_min + self.angle_increment * np.arange(self.num_beams, dtype=np.float64)
 
+    def base_points(self, ranges: np.ndarray, below: float) -> np.ndarray:
+        """The returns nearer than ``below`` (m) as points [P, 2] in the robot's base frame.
+
+        Misses read range_max (or a clip), dropouts inf or NaN: none of them passes ``below``.
+        """
+        ranges = np.asarray(ranges, dtype=np.float64)
+        hits = np.isfinite(ranges) & (ranges < below)
+        angles = self.angles()[hits]
+        r = ranges[hits]
+        points: np.ndarray = np.stack([self.mount_x + r * np.cos(angles),
+                                       self.mount_y + r * np.sin(angles)], axis=1)
+        return points
+
 
 def sensor_pose(pose: Pose2D, lidar: LidarConfig) -> Pose2D:
     """The sensor's pose in the world frame, from the robot's."""
