@@ -7,7 +7,7 @@
   <arg name="model" default="extended_fast"
        doc="a shipped model name (models/NAME.safetensors, see models/README.md; default: extended_fast, the
             shipped model of configs/td3_extended_fast.yaml) or an actor file written by save_policy, relative to the package root"/>
-  <arg name="rate" default="5.0" doc="control rate (Hz), the env's 1 / time_step"/>
+  <arg name="rate" default="0" doc="control rate (Hz); 0: the policy's own, 1 / the time_step its file records"/>
   <arg name="use_sim_time" default="true" doc="false on a real robot"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="ros_jackal_ext" type="policy_node" name="policy_node" output="screen">

@@ -36,5 +36,5 @@ def tiny_policy(tmp_path_factory):
     """A random-initialised actor (seeded) saved like a trained one."""
     torch.manual_seed(0)
     path = tmp_path_factory.mktemp("policy") / "actor.safetensors"
-    save_policy(path, Actor(NetSizes(hidden=32)), [-1.0, -3.14], [2.0, 3.14])
+    save_policy(path, Actor(NetSizes(hidden=32)), [-1.0, -3.14], [2.0, 3.14], 0.2)
     return path

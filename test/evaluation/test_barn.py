@@ -334,17 +334,59 @@ def test_two_challenge_worlds_end_to_end(tmp_path, tiny_policy):
     assert (tmp_path / "out" / "world_50.png").is_file()
 
 
+@pytest.fixture(scope="module")
+def ten_hz_policy(tmp_path_factory):
+    """A random actor (seeded) whose file says it was trained at 0.1 s per action."""
+    import torch
+
+    from ros_jackal_ext.rl_algos import save_policy
+    from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
+
+    torch.manual_seed(3)
+    path = tmp_path_factory.mktemp("policy") / "ten_hz.safetensors"
+    save_policy(path, Actor(NetSizes(hidden=32)), [-1.0, -3.14], [2.0, 3.14], 0.1)
+    return path
+
+
+@pytest.mark.parametrize("period", [0.1, 0.2])
+def test_runs_step_at_the_policy_files_period(tmp_path, tiny_policy, ten_hz_policy, period):
+    folder = barn_folder(tmp_path / "b", ids=(0,))
+    model = ten_hz_policy if period == 0.1 else tiny_policy
+    run_barn(BarnSettings(str(model), folder, tmp_path / "out"), log=lambda _: None)
+    (entry,) = journal_runs(tmp_path / "out")
+    assert len(entry["times"]) > 3
+    np.testing.assert_allclose(np.diff(entry["times"]), period, atol=1e-9)
+
+
 @pytest.mark.ros
-def test_ros_backend_gives_the_in_process_results(tmp_path, tiny_policy, monkeypatch):
-    """``--backend ros`` (a private roscore + lock-step sim node) runs the same protocol."""
+@pytest.mark.parametrize("period", [0.2, 0.1])
+def test_ros_backend_gives_the_in_process_results(tmp_path, tiny_policy, ten_hz_policy,
+                                                  monkeypatch, period):
+    """``--backend ros`` (a private roscore + lock-step sim node) runs the same protocol.
+
+    A 10 Hz policy needs the launched node to run 0.1 s lock-step periods. Its twice as many
+    steps through the messages' float conversions may move a printed digit, so it is compared
+    to 1e-3; at 5 Hz the files are identical.
+    """
     from ros_jackal_ext.paths import package_root
 
     if not (package_root() / "catkin_ws/devel/setup.bash").is_file():
         pytest.skip("catkin workspace not built (run ./setup.sh)")
     monkeypatch.setenv("PATH", "/usr/bin:" + os.environ["PATH"])
     folder = barn_folder(tmp_path / "b", ids=(0,))
+    model = ten_hz_policy if period == 0.1 else tiny_policy
     for backend in ("sim", "ros"):
-        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / backend, planner="global",
+        run_barn(BarnSettings(str(model), folder, tmp_path / backend, planner="global",
                               backend=backend), log=lambda _: None)
     sim, ros = ((tmp_path / b / "results.csv").read_text() for b in ("sim", "ros"))
-    assert sim == ros
+    if period == 0.2:
+        assert sim == ros
+    (sim_row,), (ros_row,) = (read_result_dir(tmp_path / b).rows for b in ("sim", "ros"))
+    assert ros_row.keys() == sim_row.keys()
+    for key, value in sim_row.items():
+        try:
+            assert float(ros_row[key]) == pytest.approx(float(value), abs=1e-3), key
+        except ValueError:
+            assert ros_row[key] == value, key
+    (entry,) = journal_runs(tmp_path / "ros")
+    np.testing.assert_allclose(np.diff(entry["times"]), period, atol=1e-6)

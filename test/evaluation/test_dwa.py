@@ -10,6 +10,7 @@ import torch
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
+from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import load_paths
 from ros_jackal_ext.evaluation.planner import (
     DwaPolicy,
@@ -20,7 +21,7 @@ from ros_jackal_ext.evaluation.planner import (
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import ScoreConfig
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
-from ros_jackal_ext.rl_algos.serialize import Policy, save_policy
+from ros_jackal_ext.rl_algos.serialize import Policy, load_policy, save_policy
 from ros_jackal_ext.sim.geometry import Box, Pose2D, World
 from ros_jackal_ext.sim.simulator import Simulator
 
@@ -104,7 +105,12 @@ def test_shield_passes_safe_commands_and_replaces_colliding_ones():
 def test_load_driver_puts_a_named_policy_behind_the_shield(tmp_path):
     path = tmp_path / "ahead.safetensors"
     policy = _full_ahead_policy()
-    save_policy(path, policy.actor, policy.action_low, policy.action_high)
+    save_policy(path, policy.actor, policy.action_low, policy.action_high, 0.1)
     shield = load_driver(f"{path}+dwa")
     assert isinstance(shield, ShieldedPolicy)
     assert shield.sizes == policy.sizes
+    # a 10 Hz policy: the shield's window is what the robot can reach in its 0.1 s
+    assert shield.time_step == shield.dwa.config.control_period == 0.1
+    assert DwaPolicy().time_step == 0.2
+    with pytest.raises(ConfigError, match=r"dwa\.control_period: expected the policy's period"):
+        ShieldedPolicy(load_policy(path), DwaPolicy())

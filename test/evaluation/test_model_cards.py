@@ -123,10 +123,10 @@ def test_card_round_trip_on_a_tiny_model(run_logdir, tmp_path):
 def test_fp16_and_bf16_actors_act_like_fp32(tiny_policy, tmp_path):
     for dtype, tol in (("fp16", 5e-3), ("bf16", 3e-2)):
         stored = tmp_path / f"{dtype}.safetensors"
-        cast_policy_file(tiny_policy, stored, dtype)
+        cast_policy_file(tiny_policy, stored, dtype, 0.2)
         error = max_action_error(tiny_policy, stored)
         assert 0.0 < error <= tol, dtype
-    cast_policy_file(tiny_policy, tmp_path / "fp32.safetensors", "fp32")
+    cast_policy_file(tiny_policy, tmp_path / "fp32.safetensors", "fp32", 0.2)
     assert max_action_error(tiny_policy, tmp_path / "fp32.safetensors") == 0.0
 
 
@@ -252,6 +252,37 @@ def test_seed_comes_from_the_runs_own_config(run_logdir, tmp_path):
     assert facts.seed == 3
     assert training_facts(run / "logs", config, seed=7, commit="abc").seed == 7
     assert facts.wall_time_s == 61.3  # the stop's checkpoint wins over progress.json's 70.0
+
+
+def test_shipped_file_records_the_period_of_the_runs_config(run_logdir, tmp_path):
+    """An actor file without time_step (older learners) ships with its run config's period."""
+    import shutil
+
+    import safetensors
+    import safetensors.torch
+
+    from ros_jackal_ext.rl_algos.serialize import META_KEY, load_policy
+
+    logdir, paths = run_logdir
+    run = tmp_path / "seed_0"
+    shutil.copytree(logdir, run / "logs")
+    (run / "buffer").mkdir()
+    config = package_root() / "configs/td3_smoke.yaml"
+    data = yaml.safe_load(config.read_text())
+    data["env"]["kwargs"]["time_step"] = 0.1
+    (run / "buffer" / "config.yaml").write_text(yaml.safe_dump(data))
+    actor = run / "logs" / "policy.safetensors"
+    with safetensors.safe_open(str(actor), framework="pt") as handle:
+        meta = json.loads(handle.metadata()[META_KEY])
+        tensors = {k: handle.get_tensor(k) for k in handle.keys()}  # noqa: SIM118
+    assert meta.pop("time_step") == 0.2
+    safetensors.torch.save_file(tensors, str(actor), metadata={META_KEY: json.dumps(meta)})
+    ship_model(ShipSettings(run / "logs", config, "tenhz", paths, commit="abc",
+                            out_dir=tmp_path / "models"))
+    assert load_policy(tmp_path / "models" / "tenhz.safetensors").time_step == 0.1
+    with pytest.raises(ConfigError, match=r"metadata.time_step: expected the config's "
+                                          r"time_step 0.1 s, got 0.2"):
+        cast_policy_file(logdir / "policy.safetensors", tmp_path / "x.safetensors", "fp32", 0.1)
 
 
 def _summary(successes: int, score: float, collisions: float, cpu: str) -> EvaluationSummary:

@@ -40,5 +40,5 @@ def write_goto_policy(path: Path) -> Path:
         v_norm = 2.0 * (SPEED - LOW[0]) / (HIGH[0] - LOW[0]) - 1.0
         out.weight[0, 2] = math.atanh(v_norm)
         out.weight[1, 0], out.weight[1, 1], out.weight[1, 3] = GAIN, -GAIN, GAIN
-    save_policy(path, actor, LOW, HIGH)
+    save_policy(path, actor, LOW, HIGH, 0.2)
     return path

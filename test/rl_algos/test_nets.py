@@ -155,7 +155,7 @@ def test_policy_file_describes_its_architecture(tmp_path):
     torch.manual_seed(5)
     actor = Actor(sizes)
     path = tmp_path / "fast.safetensors"
-    save_policy(path, actor, [-1.0, -3.14], [2.0, 3.14])
+    save_policy(path, actor, [-1.0, -3.14], [2.0, 3.14], 0.2)
     loaded = load_policy(path)  # no config beside the file
     assert loaded.sizes == sizes
     obs = np.random.default_rng(0).uniform(-1, 1, (4, 724)).astype(np.float32)

@@ -211,12 +211,41 @@ def test_actor_tensors_ship_weights_and_policy_file_round_trip(tmp_path):
     np.testing.assert_array_equal(learner.act(obs, 0.0, rng), actor_side.act(obs, 0.0, rng))
     low, high = [-1.0, -3.14], [2.0, 3.14]
     path = tmp_path / "actor.safetensors"
-    save_policy(path, learner.actor, low, high)
+    save_policy(path, learner.actor, low, high, 0.2)
     policy = load_policy(path)
     np.testing.assert_allclose(policy(obs[0]), scale_action(learner.act(obs[0], 0.0, rng),
                                                             np.array(low), np.array(high)))
     with pytest.raises(ConfigError, match="actor tensors: tensors: expected names"):
         tiny(hidden=4).load_actor_tensors({"bogus": torch.zeros(1)})
+
+
+def _rewrite_meta(path, change):
+    """Rewrite an actor file's JSON metadata with ``change(meta)`` (tensors kept)."""
+    with safetensors.safe_open(str(path), framework="pt") as handle:
+        meta = json.loads(handle.metadata()["ros_jackal_ext"])
+        tensors = {k: handle.get_tensor(k) for k in handle.keys()}  # noqa: SIM118
+    change(meta)
+    safetensors.torch.save_file(tensors, str(path), metadata={"ros_jackal_ext": json.dumps(meta)})
+
+
+def test_policy_file_carries_its_control_period(tmp_path):
+    path = tmp_path / "actor.safetensors"
+    save_policy(path, tiny(seed=1).actor, [-1.0, -3.14], [2.0, 3.14], 0.1)
+    assert load_policy(path).time_step == 0.1
+    _rewrite_meta(path, lambda meta: meta.pop("time_step"))  # a file from before the field
+    assert load_policy(path).time_step == 0.2
+
+
+@pytest.mark.parametrize("bad", [0.0, -0.1, "0.1", None, True, float("inf")])
+def test_load_policy_rejects_a_bad_control_period(tmp_path, bad):
+    path = tmp_path / "actor.safetensors"
+    save_policy(path, tiny(seed=1).actor, [-1.0, -3.14], [2.0, 3.14], 0.2)
+    _rewrite_meta(path, lambda meta: meta.update(time_step=bad))
+    with pytest.raises(ConfigError, match=r"actor.safetensors metadata: time_step: expected a "
+                                          r"finite number of seconds > 0"):
+        load_policy(path)
+    with pytest.raises(ConfigError, match="time_step: expected a finite number"):
+        save_policy(path, tiny(seed=1).actor, [-1.0, -3.14], [2.0, 3.14], 0.0)
 
 
 def test_load_policy_rejects_a_file_without_metadata(tmp_path):

@@ -92,7 +92,7 @@ def test_init_from_checkpoint_or_actor_file(tmp_path: Path) -> None:
     assert fresh.num_updates == 0  # counters and optimisers stay fresh
 
     actor_file = tmp_path / "actor.safetensors"
-    save_policy(actor_file, td3.actor, [-1.0, -3.14], [2.0, 3.14])
+    save_policy(actor_file, td3.actor, [-1.0, -3.14], [2.0, 3.14], 0.2)
     other = TD3(TD3Config(hidden=16, buffer_size=500, bf16=False, seed=3))
     critic_before = [p.clone() for p in other.critic.parameters()]
     assert "actor file" in ckpt.load_init_weights(actor_file, other)

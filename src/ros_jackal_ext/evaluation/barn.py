@@ -515,9 +515,14 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     Raises:
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
     """
-    from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.evaluation.planner import PlannerConfig, load_driver
-    from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path
+    from ros_jackal_ext.evaluation.runner import (
+        CLOCK_START_S,
+        bag_name,
+        driver_backend,
+        make_eval_env,
+        run_path,
+    )
 
     if settings.runs < 1:
         msg = f"expected an integer >= 1, got {settings.runs}"
@@ -542,11 +547,11 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     if done:
         log(f"resuming: {len(done)} runs in {journal}, {len(todo)} to go")
     if todo:
-        backend = make_backend(settings.backend)
+        backend = driver_backend(settings.backend, policy.time_step)
         planner = PlannerConfig() if settings.planner == "global" else None
         score = barn_score()
         env, tap = make_eval_env(backend, score, planner, policy.sizes.stack_frame,
-                                 success_radius=SUCCESS_RADIUS_M)
+                                 policy.time_step, success_radius=SUCCESS_RADIUS_M)
         try:
             for w, run in todo:
                 start = start_pose(settings.seed, w.idx, run, settings.runs)

@@ -18,7 +18,13 @@ from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths, load_paths
 from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.results import Row, write_result_dir
-from ros_jackal_ext.evaluation.runner import CLOCK_START_S, bag_name, make_eval_env, run_path
+from ros_jackal_ext.evaluation.runner import (
+    CLOCK_START_S,
+    bag_name,
+    driver_backend,
+    make_eval_env,
+    run_path,
+)
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure, preset
 
 __all__ = ["EvalSettings", "analyze_bags", "evaluate"]
@@ -52,7 +58,6 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     Raises:
         ConfigError: bad model, path file, preset or planner name (named).
     """
-    from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.envs.env_config import EnvConfig
     from ros_jackal_ext.evaluation.planner import load_driver
 
@@ -73,9 +78,9 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                     msg = "refusing to overwrite an existing bag; choose another directory"
                     raise ConfigError(msg, where=bag, field="--record-bags")
     policy = load_driver(settings.model)
-    backend = make_backend(settings.backend)
+    backend = driver_backend(settings.backend, policy.time_step)
     env, tap = make_eval_env(backend, score, planner,
-                             policy.sizes.stack_frame,
+                             policy.sizes.stack_frame, policy.time_step,
                              domain_randomization=perturbation.as_dict() or None)
     success_radius = EnvConfig().success_radius
     records: list[RunRecord] = []

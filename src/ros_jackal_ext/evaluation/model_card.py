@@ -64,7 +64,7 @@ __all__ = ["ACTION_TOLERANCE", "DTYPES", "EvaluationSummary", "ModelCard", "Ship
            "TrainingFacts", "card_path", "cast_policy_file", "check_card", "evaluate_model",
            "file_sha256", "format_card", "git_commit", "load_card", "max_action_error",
            "repo_relative", "result_differences", "ship_model", "shipped_cards", "summarize",
-           "training_facts"]
+           "trained_time_step", "training_facts"]
 
 DTYPES = ("fp32", "fp16", "bf16")
 """Storage dtypes of shipped weights; fp16 halves the file, bf16 keeps fp32's range."""
@@ -387,16 +387,40 @@ class ShipSettings:
     """Overwrite an existing model of that name."""
 
 
-def cast_policy_file(source: Path, target: Path, dtype: str) -> None:
-    """Copy an actor file with its floating-point tensors stored as ``dtype`` (metadata kept)."""
+def trained_time_step(logdir: Path, config: Path) -> float:
+    """The env's seconds per action in the run's own config (as :func:`training_facts`)."""
+    from ros_jackal_ext.envs.env_config import env_config
+    from ros_jackal_ext.training.config import load_run_config
+
+    own = logdir.parent / "buffer" / "config.yaml"
+    file = own if own.is_file() else config
+    return env_config(load_run_config(file).env.kwargs, where=f"{file} env.kwargs").time_step
+
+
+def cast_policy_file(source: Path, target: Path, dtype: str, time_step: float) -> None:
+    """Copy an actor file with its floating-point tensors stored as ``dtype``.
+
+    The metadata is kept, with ``time_step`` (s) recorded: actor files written before the field
+    lack it, and a shipped model must say the period it was trained at.
+
+    Raises:
+        ConfigError: the source file records another period than ``time_step``.
+    """
     import safetensors
     import safetensors.torch
     import torch
+
+    from ros_jackal_ext.rl_algos.serialize import META_KEY
 
     torch_dtype = {"fp32": torch.float32, "fp16": torch.float16, "bf16": torch.bfloat16}[dtype]
     with safetensors.safe_open(str(source), framework="pt") as handle:
         metadata = handle.metadata()
         tensors = {k: handle.get_tensor(k) for k in handle.keys()}  # noqa: SIM118
+    meta = json.loads(metadata[META_KEY])
+    if abs(float(meta.get("time_step", time_step)) - time_step) > 1e-9:
+        msg = f"expected the config's time_step {time_step} s, got {meta['time_step']}"
+        raise ConfigError(msg, where=source, field="metadata.time_step")
+    metadata = {**metadata, META_KEY: json.dumps({**meta, "time_step": time_step})}
     cast = {k: v.to(torch_dtype).contiguous() if v.is_floating_point() else v
             for k, v in tensors.items()}
     atomic_write_bytes(target, safetensors.torch.save(cast, metadata=metadata))
@@ -462,7 +486,7 @@ def ship_model(settings: ShipSettings) -> tuple[ModelCard, Path]:
     if not settings.force and (weights.exists() or card_file.exists()):
         msg = "refusing to overwrite a shipped model; pass --force to replace it"
         raise ConfigError(msg, where=weights, field="--name")
-    cast_policy_file(source, weights, dtype)
+    cast_policy_file(source, weights, dtype, trained_time_step(settings.logdir, settings.config))
     try:
         error = max_action_error(source, weights)
         if error > ACTION_TOLERANCE[dtype]:

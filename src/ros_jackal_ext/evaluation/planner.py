@@ -53,6 +53,7 @@ from skimage.graph import MCP_Geometric
 
 from ros_jackal_ext.config import spec
 from ros_jackal_ext.envs.observation import GOAL_SCALE, NUM_BEAMS
+from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos.nets import NetSizes
 from ros_jackal_ext.rl_algos.serialize import Policy, load_policy
 from ros_jackal_ext.sim.collision import footprint_gap
@@ -288,6 +289,8 @@ class DwaPolicy:
         self.robot = robot or JackalConfig()
         self._lidar = lidar or LidarConfig()
         cfg = self.config
+        self.time_step = cfg.control_period
+        """Seconds between commands: the period callers step their env by (as a Policy's)."""
         steps = max(1, round(cfg.horizon_s / cfg.rollout_dt))
         self._times = cfg.rollout_dt * np.arange(1, steps + 1)  # [T]
 
@@ -376,8 +379,13 @@ class ShieldedPolicy:
     def __init__(self, policy: Policy, dwa: DwaPolicy | None = None,
                  horizon_s: float = 0.6) -> None:
         self.policy = policy
-        self.dwa = dwa or DwaPolicy()
+        # DWA's window is what it can reach in one period: the policy's, which drives.
+        self.dwa = dwa or DwaPolicy(DwaConfig(control_period=policy.time_step))
+        if abs(self.dwa.time_step - policy.time_step) > 1e-9:
+            msg = f"expected the policy's period {policy.time_step} s, got {self.dwa.time_step}"
+            raise ConfigError(msg, where="ShieldedPolicy", field="dwa.control_period")
         self.sizes = policy.sizes
+        self.time_step = policy.time_step
         self.horizon_s = horizon_s
         self.vetoes = 0
         """Steps whose command the shield replaced (since construction)."""

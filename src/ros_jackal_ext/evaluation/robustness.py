@@ -115,10 +115,9 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
         ConfigError: an unknown parameter, preset or level (named), no model, a bad path file
             or model.
     """
-    from ros_jackal_ext.envs.backends import make_backend
     from ros_jackal_ext.envs.env_config import EnvConfig
     from ros_jackal_ext.evaluation.planner import load_driver
-    from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
+    from ros_jackal_ext.evaluation.runner import driver_backend, make_eval_env, run_path
 
     if not settings.models:
         msg = "expected at least one --model, got none"
@@ -130,8 +129,12 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     score = preset(settings.score_preset)
     path_set = load_paths(settings.paths)
     policies = {_label(m, settings.models): load_driver(m) for m in settings.models}
+    periods = sorted({p.time_step for p in policies.values()})
+    if settings.backend == "ros" and len(periods) > 1:  # one sim node, one lock-step period
+        msg = f"expected models of one control period with --backend ros, got {periods} s"
+        raise ConfigError(msg, where="robustness", field="--model")
     success_radius = EnvConfig().success_radius
-    backend = make_backend(settings.backend)
+    backend = driver_backend(settings.backend, periods[0])
     out = Path(settings.out)
     table: list[dict[str, str]] = []
     runs: list[Row] = []
@@ -145,7 +148,7 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
                     records, rows = clean  # the perfect level: driven once per model
                 else:
                     env, tap = make_eval_env(
-                        backend, score, None, policy.sizes.stack_frame,
+                        backend, score, None, policy.sizes.stack_frame, policy.time_step,
                         domain_randomization=cell.randomization.as_dict() or None)
                     try:
                         records = [run_path(env, tap, policy, path, run, score,

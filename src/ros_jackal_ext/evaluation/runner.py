@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 import gymnasium as gym
 import numpy as np
 
-from ros_jackal_ext.envs.backends import Backend, Transition
+from ros_jackal_ext.envs.backends import Backend, Transition, make_backend
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
 from ros_jackal_ext.evaluation.path_sets import TestPath
@@ -37,7 +37,8 @@ from ros_jackal_ext.sim.scenario import Scenario
 if TYPE_CHECKING:  # rosbags loads only when bags are recorded
     from ros_jackal_ext.bags.recorder import BagRecorder
 
-__all__ = ["CLOCK_START_S", "LocalGoal", "Tap", "bag_name", "make_eval_env", "run_path"]
+__all__ = ["CLOCK_START_S", "LocalGoal", "Tap", "bag_name", "driver_backend", "make_eval_env",
+           "run_path"]
 
 CLOCK_START_S = 1.0
 """First bag stamp (s): ROS reads time 0 as 'no stamp'."""
@@ -117,6 +118,15 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
         local = planner.update(pose, last.scan, last.time)
         return build_observation(self.env_config, last.scan, pose, local[0] - pose.x,
                                  local[1] - pose.y, *self.tap.command)
+
+
+def driver_backend(name: str, time_step: float) -> Backend:
+    """The ``--backend`` for a driver that acts every ``time_step`` s.
+
+    A sim node the ROS backend launches runs lock-step periods of the driver's own length; the
+    in-process simulator steps by whatever the env asks.
+    """
+    return make_backend(name, {"lockstep_period": time_step} if name == "ros" else None)
 
 
 def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,

@@ -4,13 +4,15 @@ An optimizer's state_dict mixes tensors (moments, step counts) with plain values
 :func:`flatten_optimizer` splits it into a flat ``{name: tensor}`` map for safetensors and a
 JSON-able dict, and :func:`load_optimizer` joins them back. The actor file written by
 :func:`save_policy` is one safetensors file whose header metadata holds the JSON that
-:func:`load_policy` needs to rebuild the network (sizes, action bounds), so weights and
-metadata can never get out of step.
+:func:`load_policy` needs to rebuild the network (sizes, action bounds) and to run it at the
+rate it was trained at (``time_step``, the env's seconds per action), so weights and metadata
+can never get out of step.
 """
 
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -29,11 +31,14 @@ from ros_jackal_ext.paths import resolve_model
 from ros_jackal_ext.rl_algos.actions import scale_action
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
 
-__all__ = ["Policy", "flatten_optimizer", "load_module", "load_optimizer", "load_policy",
-           "mismatch", "save_policy", "strip_prefix"]
+__all__ = ["LEGACY_TIME_STEP", "META_KEY", "Policy", "check_time_step", "flatten_optimizer",
+           "load_module", "load_optimizer", "load_policy", "mismatch", "save_policy",
+           "strip_prefix"]
 
 ACTOR_FILE_FORMAT = "ros_jackal_ext.actor/1"
-_META_KEY = "ros_jackal_ext"
+META_KEY = "ros_jackal_ext"
+LEGACY_TIME_STEP = 0.2
+"""The period (s) of actor files without ``time_step``: every policy before it decided at 5 Hz."""
 
 
 def mismatch(where: str, field: str, expected: Any, got: Any) -> None:
@@ -94,24 +99,42 @@ def load_optimizer(optimizer: torch.optim.Optimizer, tensors: Mapping[str, torch
 
 
 def save_policy(path: str | Path, actor: Actor, action_low: Sequence[float],
-                action_high: Sequence[float]) -> None:
-    """Write the deployable actor: weights + JSON (sizes, env action bounds), atomically."""
+                action_high: Sequence[float], time_step: float) -> None:
+    """Write the deployable actor: weights + JSON (sizes, action bounds, period), atomically.
+
+    ``time_step`` is the training env's seconds per action: a policy run at another rate sees
+    other dynamics (how far one action carries the robot), so evaluation and deployment read it.
+    """
     meta = {"format": ACTOR_FILE_FORMAT, "sizes": to_dict(actor.sizes),
             "action_low": [float(v) for v in action_low],
-            "action_high": [float(v) for v in action_high]}
+            "action_high": [float(v) for v in action_high],
+            "time_step": check_time_step(time_step, where=str(path))}
     tensors = {k: v.detach().cpu().contiguous() for k, v in actor.state_dict().items()}
-    data = safetensors.torch.save(tensors, metadata={_META_KEY: json.dumps(meta)})
+    data = safetensors.torch.save(tensors, metadata={META_KEY: json.dumps(meta)})
     atomic_write_bytes(path, data)
 
 
-class Policy:
-    """A loaded actor: ``policy(obs)`` -> deterministic action in the env's units."""
+def check_time_step(value: Any, *, where: str) -> float:
+    """A finite period > 0 s, else the canonical error naming ``where`` and ``time_step``."""
+    if isinstance(value, bool) or not isinstance(value, int | float) or \
+            not (math.isfinite(value) and value > 0.0):
+        mismatch(where, "time_step", "a finite number of seconds > 0", repr(value))
+    return float(value)
 
-    def __init__(self, actor: Actor, action_low: np.ndarray, action_high: np.ndarray) -> None:
+
+class Policy:
+    """A loaded actor: ``policy(obs)`` -> deterministic action in the env's units.
+
+    ``time_step`` is the period (s) it was trained to act at; callers step their env by it.
+    """
+
+    def __init__(self, actor: Actor, action_low: np.ndarray, action_high: np.ndarray,
+                 time_step: float = LEGACY_TIME_STEP) -> None:
         self.actor = actor.eval()
         self.sizes = actor.sizes
         self.action_low = action_low
         self.action_high = action_high
+        self.time_step = time_step
 
     def normalized(self, obs: np.ndarray) -> np.ndarray:
         """pi(s) in [-1, 1] (shapes as :meth:`Actor.infer`)."""
@@ -134,9 +157,9 @@ def load_policy(path: str | Path) -> Policy:
         msg = f"expected a safetensors actor file ({err})"
         raise ConfigError(msg, where=file) from err
     try:
-        meta = json.loads(header[_META_KEY])
+        meta = json.loads(header[META_KEY])
     except (KeyError, json.JSONDecodeError) as err:
-        msg = f"expected JSON metadata under '{_META_KEY}'"
+        msg = f"expected JSON metadata under '{META_KEY}'"
         raise ConfigError(msg, where=file, field="metadata") from err
     if meta.get("format") != ACTOR_FILE_FORMAT:
         mismatch(str(file), "metadata.format", repr(ACTOR_FILE_FORMAT), repr(meta.get("format")))
@@ -146,6 +169,8 @@ def load_policy(path: str | Path) -> Policy:
     if low.shape != (sizes.action_dim,) or high.shape != low.shape or not (high > low).all():
         mismatch(str(file), "metadata.action_low/high",
                  f"{sizes.action_dim} bounds with high > low", f"{low.tolist()}, {high.tolist()}")
+    time_step = check_time_step(meta.get("time_step", LEGACY_TIME_STEP),
+                                where=f"{file} metadata")
     actor = Actor(sizes)
     load_module(actor, tensors, where=str(file))
-    return Policy(actor, low, high)
+    return Policy(actor, low, high, time_step)

@@ -11,7 +11,8 @@ Parameters (read once at start into :class:`PolicyNodeConfig`):
         ``models/extended_fast.safetensors``) or an actor file written by ``save_policy``; a
         relative path is relative to the package root, e.g. a README run's
         ``runs/td3_extended/seed_14/logs/policy.safetensors``.
-    ~rate (float, 5.0 Hz): control rate, the env's 1 / time_step.
+    ~rate (float, 0 = the policy's own): control rate (Hz); 0 runs the policy at the rate it was
+        trained at, 1 / the ``time_step`` its file records (5 Hz for files without one).
     ~scan_timeout (float, 0.5 s): stop when the newest scan is older than this.
     ~stop_on_collision (bool, true): stop (status ``collided``) on a true /collision.
     ~env (dict, {}): env keyword arguments the policy was trained with (laser_clip, min_v, ...).
@@ -59,8 +60,8 @@ class PolicyNodeConfig:
     """The policy node's private parameters."""
 
     policy: str = spec(doc="actor file (safetensors, from save_policy)")
-    rate: float = spec(5.0, doc="control rate (Hz): the env's 1 / time_step", low=0.0,
-                       low_open=True)
+    rate: float = spec(0.0, doc="control rate (Hz); 0: the policy's own, 1 / its time_step",
+                       low=0.0)
     scan_timeout: float = spec(0.5, doc="stop when the newest scan is older (s)", low=0.0,
                                low_open=True)
     stop_on_collision: bool = spec(True, doc="stop on a true /collision until the next goal")
@@ -69,7 +70,7 @@ class PolicyNodeConfig:
 
 
 class PolicyNode:
-    """Runs the actor at ``rate`` towards the latest goal; see the module docstring."""
+    """Runs the actor at ``rate`` (Hz) towards the latest goal; see the module docstring."""
 
     def __init__(self, config: PolicyNodeConfig) -> None:
         self.config = config
@@ -98,7 +99,8 @@ class PolicyNode:
         rospy.Subscriber(ros_names.GOAL, PoseStamped, self._on_goal, queue_size=1)
         rospy.Subscriber(ros_names.COLLISION, Bool, self._on_collision, queue_size=10)
         self._set_status("idle")
-        self._timer = rospy.Timer(rospy.Duration(1.0 / config.rate), self._on_tick)
+        self.rate = config.rate or 1.0 / self.policy.time_step
+        self._timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self._on_tick)
 
     def _on_scan(self, msg: Any) -> None:
         with self._lock:

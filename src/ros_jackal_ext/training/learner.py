@@ -82,7 +82,8 @@ class Learner:
         self.logdir = Path(logdir)
         self.should_stop = should_stop
         torch.set_num_threads(config.training.torch_threads)
-        self.action_bounds = _check_env(config)
+        low, high, self.time_step = _check_env(config)
+        self.action_bounds = (low, high)
         td3_cfg = config.td3
         self.td3 = TD3(td3_cfg)
         self.replay = ReplayBuffer(td3_cfg.buffer_size, (td3_cfg.stack_frame, td3_cfg.obs_dim),
@@ -312,7 +313,8 @@ class Learner:
         """
         from ros_jackal_ext.rl_algos.serialize import save_policy
 
-        save_policy(policy_path(self.logdir), self.td3.actor, *self.action_bounds)
+        save_policy(policy_path(self.logdir), self.td3.actor, *self.action_bounds,
+                    self.time_step)
 
     def _log(self, losses: dict[str, float], fps: float) -> None:
         assert self.logger is not None
@@ -352,10 +354,11 @@ class Learner:
         atomic_write_text(progress_path(self.logdir), json.dumps(progress) + "\n")
 
 
-def _check_env(config: RunConfig) -> tuple[list[float], list[float]]:
+def _check_env(config: RunConfig) -> tuple[list[float], list[float], float]:
     """Build the env once so a bad env config fails here, not in every actor.
 
-    Returns the env's action bounds (low, high), which the deployable policy file records.
+    Returns the env's action bounds (low, high) and seconds per action, which the deployable
+    policy file records.
     """
     from ros_jackal_ext.training.actor import make_env
 
@@ -372,6 +375,7 @@ def _check_env(config: RunConfig) -> tuple[list[float], list[float]]:
             msg = (f"expected {config.td3.action_dim} action components, got "
                    f"{env.action_space.shape}")
             raise ConfigError(msg, where=config.env.env_id, field="td3.action_dim")
-        return env.action_space.low.tolist(), env.action_space.high.tolist()
+        time_step = float(env.unwrapped.config.time_step)
+        return env.action_space.low.tolist(), env.action_space.high.tolist(), time_step
     finally:
         env.close()
