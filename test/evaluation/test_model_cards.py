@@ -283,6 +283,10 @@ def test_shipped_file_records_the_period_of_the_runs_config(run_logdir, tmp_path
     with pytest.raises(ConfigError, match=r"metadata.time_step: expected the config's "
                                           r"time_step 0.1 s, got 0.2"):
         cast_policy_file(logdir / "policy.safetensors", tmp_path / "x.safetensors", "fp32", 0.1)
+    plain = tmp_path / "plain.safetensors"
+    safetensors.torch.save_file(tensors, str(plain))  # weights without the actor metadata
+    with pytest.raises(ConfigError, match=r"plain\.safetensors: metadata: expected JSON"):
+        cast_policy_file(plain, tmp_path / "y.safetensors", "fp32", 0.2)
 
 
 def _summary(successes: int, score: float, collisions: float, cpu: str) -> EvaluationSummary:

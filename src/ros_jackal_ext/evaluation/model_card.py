@@ -410,8 +410,9 @@ def cast_policy_file(source: Path, target: Path, dtype: str, time_step: float) -
     import safetensors.torch
     import torch
 
-    from ros_jackal_ext.rl_algos.serialize import META_KEY
+    from ros_jackal_ext.rl_algos.serialize import META_KEY, load_policy
 
+    load_policy(source)  # a file that is no actor file is an error naming it, before reading on
     torch_dtype = {"fp32": torch.float32, "fp16": torch.float16, "bf16": torch.bfloat16}[dtype]
     with safetensors.safe_open(str(source), framework="pt") as handle:
         metadata = handle.metadata()
