@@ -32,9 +32,19 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
 
 
 @pytest.fixture(scope="session")
-def tiny_policy(tmp_path_factory):
-    """A random-initialised actor (seeded) saved like a trained one."""
-    torch.manual_seed(0)
-    path = tmp_path_factory.mktemp("policy") / "actor.safetensors"
-    save_policy(path, Actor(NetSizes(hidden=32)), [-1.0, -3.14], [2.0, 3.14], 0.2)
-    return path
+def random_policy(tmp_path_factory):
+    """``random_policy(seed=, hidden=, time_step=)``: a seeded random actor, saved as trained."""
+
+    def write(*, seed: int = 0, hidden: int = 32, time_step: float = 0.2) -> Path:
+        torch.manual_seed(seed)
+        path = tmp_path_factory.mktemp("policy") / "actor.safetensors"
+        save_policy(path, Actor(NetSizes(hidden=hidden)), [-1.0, -3.14], [2.0, 3.14], time_step)
+        return path
+
+    return write
+
+
+@pytest.fixture(scope="session")
+def tiny_policy(random_policy):
+    """A random-initialised actor (seed 0) of the 5 Hz every model before time_step had."""
+    return random_policy()

@@ -335,17 +335,9 @@ def test_two_challenge_worlds_end_to_end(tmp_path, tiny_policy):
 
 
 @pytest.fixture(scope="module")
-def ten_hz_policy(tmp_path_factory):
+def ten_hz_policy(random_policy):
     """A random actor (seeded) whose file says it was trained at 0.1 s per action."""
-    import torch
-
-    from ros_jackal_ext.rl_algos import save_policy
-    from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
-
-    torch.manual_seed(3)
-    path = tmp_path_factory.mktemp("policy") / "ten_hz.safetensors"
-    save_policy(path, Actor(NetSizes(hidden=32)), [-1.0, -3.14], [2.0, 3.14], 0.1)
-    return path
+    return random_policy(seed=3, time_step=0.1)
 
 
 @pytest.mark.parametrize("period", [0.1, 0.2])

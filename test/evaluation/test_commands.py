@@ -45,18 +45,13 @@ def test_evaluate_analyze_compare_commands(tmp_path, tiny_policy, capsys):
     assert "1 runs ->" in capsys.readouterr().out
 
 
-def test_evaluate_steps_at_the_policy_files_period(tmp_path):
+def test_evaluate_steps_at_the_policy_files_period(tmp_path, random_policy):
     """A 10 Hz actor is evaluated at 10 Hz: its bag's odometry comes every 0.1 s of sim time."""
     import numpy as np
-    import torch
 
     from ros_jackal_ext.bags.reader import read_bag
-    from ros_jackal_ext.rl_algos import save_policy
-    from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
 
-    torch.manual_seed(1)
-    actor = tmp_path / "ten_hz.safetensors"
-    save_policy(actor, Actor(NetSizes(hidden=16)), [-1.0, -3.14], [2.0, 3.14], 0.1)
+    actor = random_policy(seed=1, hidden=16, time_step=0.1)
     paths = tmp_path / "paths.yaml"
     paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
                      "goal: [8.5, -8.5], optimal_distance: 6.5}\n")

@@ -8,23 +8,19 @@ every beam, so a NaN anywhere in its input would come out as a NaN command.
 from __future__ import annotations
 
 import math
-import threading
 
 import numpy as np
 import pytest
 import rospy
-from geometry_msgs.msg import PoseStamped, Twist
-from nav_msgs.msg import Odometry
+from fake_robot import FakeRobot
+from geometry_msgs.msg import Twist
 from rosutil import wait_until
-from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
 from ros_jackal_ext.rl_algos.serialize import load_policy
-from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.sim.geometry import Pose2D
-from ros_jackal_ext.sim.lidar import LidarConfig
 
 pytestmark = pytest.mark.ros
 
@@ -43,30 +39,10 @@ def test_policy_node_maps_inf_and_nan_before_the_network(launch, tiny_policy):
     rospy.Subscriber("/cmd_vel", Twist, commands.append)
     launch("policy.launch", model=tiny_policy, use_sim_time="false")
     assert wait_until(lambda: statuses[:1] == ["idle"], 60.0), statuses
-    scan_pub = rospy.Publisher("/front/scan", LaserScan, queue_size=1)
-    odom_pub = rospy.Publisher("/odometry/filtered", Odometry, queue_size=1)
-    goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
-    stop = threading.Event()
-
-    def robot() -> None:  # a 10 Hz source of the same broken scan and a fixed pose
-        while not stop.wait(0.1):
-            odom_pub.publish(conv.odometry_message(pose, (0.0, 0.0), 0.0))
-            scan_pub.publish(conv.scan_message(ranges, LidarConfig(), 0.0, 0.1))
-    assert wait_until(lambda: scan_pub.get_num_connections() > 0
-                      and odom_pub.get_num_connections() > 0, 30.0)
-    thread = threading.Thread(target=robot, daemon=True)
-    thread.start()
-    try:
-        threading.Event().wait(0.5)
-        message = PoseStamped()
-        message.header.frame_id = "odom"
-        message.pose = conv.pose_msg(goal)
-        goal_pub.publish(message)
+    with FakeRobot(ranges, pose, 0.1) as robot:  # a 10 Hz source of the same broken scan
+        robot.send_goal(goal)
         assert wait_until(lambda: "navigating" in statuses and len(commands) >= 3, 30.0), \
             statuses
-    finally:
-        stop.set()
-        thread.join(timeout=5.0)
     sent = [(c.linear.x, c.angular.z) for c in commands]
     assert all(math.isfinite(v) and math.isfinite(w) for v, w in sent)
     # The first command after a goal carries the last action (0, 0).
@@ -80,6 +56,3 @@ def test_policy_node_maps_inf_and_nan_before_the_network(launch, tiny_policy):
         obs, build_observation(config, mapped, pose, goal.x - pose.x, goal.y - pose.y, 0, 0))
     expected = np.clip(policy(obs), [config.min_v, config.min_w], [config.max_v, config.max_w])
     assert sent[0] == pytest.approx(tuple(float(a) for a in expected), abs=1e-5)
-    goal_pub.unregister()  # a latched goal would reach the next module's policy node
-    scan_pub.unregister()
-    odom_pub.unregister()
