@@ -6,6 +6,8 @@ A 10 Hz actor (time_step 0.1 s) launched with policy.launch's default rate must 
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 import rospy
@@ -24,7 +26,9 @@ def test_policy_node_runs_at_the_policy_files_rate(launch, random_policy):
     statuses: list[str] = []
     stamps: list[float] = []
     rospy.Subscriber("/policy_node/status", String, lambda m: statuses.append(m.data))
-    rospy.Subscriber("/cmd_vel", Twist, lambda _m: stamps.append(rospy.get_time()))
+    # receipt on the wall clock: the node runs on wall time, while this process's rospy clock may
+    # be sim time (an earlier module's launch set /use_sim_time before this process started)
+    rospy.Subscriber("/cmd_vel", Twist, lambda _m: stamps.append(time.monotonic()))
     launch("policy.launch", model=actor_file, use_sim_time="false")
     assert wait_until(lambda: statuses[:1] == ["idle"], 60.0), statuses
     # a 40 Hz source of a scan and a fixed pose, faster than the node; a far goal keeps it going
