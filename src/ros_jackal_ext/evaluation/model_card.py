@@ -63,8 +63,8 @@ from ros_jackal_ext.paths import MODEL_SUFFIX, is_model_name, models_dir, packag
 __all__ = ["ACTION_TOLERANCE", "DTYPES", "EvaluationSummary", "ModelCard", "ShipSettings",
            "TrainingFacts", "card_path", "cast_policy_file", "check_card", "evaluate_model",
            "file_sha256", "format_card", "git_commit", "load_card", "max_action_error",
-           "repo_relative", "result_differences", "ship_model", "shipped_cards", "summarize",
-           "trained_time_step", "training_facts"]
+           "repo_relative", "result_differences", "run_config_file", "ship_model",
+           "shipped_cards", "summarize", "trained_time_step", "training_facts"]
 
 DTYPES = ("fp32", "fp16", "bf16")
 """Storage dtypes of shipped weights; fp16 halves the file, bf16 keeps fp32's range."""
@@ -286,8 +286,7 @@ def training_facts(logdir: str | Path, config: str | Path, *, seed: int | None =
                f"{state.get('env_steps')} in {ckpt.name}: was the run stopped cleanly?")
         raise ConfigError(msg, where=ckpt, field="env_steps")
     if seed is None:
-        own = root.parent / "buffer" / "config.yaml"
-        seed = load_run_config(own if own.is_file() else config).seed
+        seed = load_run_config(run_config_file(root, config)).seed
     thresholds = progress.get("thresholds") or {}
     if not isinstance(thresholds, dict):
         msg = f"expected a mapping, got {thresholds!r}"
@@ -387,13 +386,21 @@ class ShipSettings:
     """Overwrite an existing model of that name."""
 
 
+def run_config_file(logdir: str | Path, config: str | Path) -> Path:
+    """The run's own config if there is one, else ``config``.
+
+    ``train`` keeps the config it ran, with ``--seed`` applied, at ``LOGDIR/../buffer/config.yaml``.
+    """
+    own = Path(logdir).parent / "buffer" / "config.yaml"
+    return own if own.is_file() else Path(config)
+
+
 def trained_time_step(logdir: Path, config: Path) -> float:
-    """The env's seconds per action in the run's own config (as :func:`training_facts`)."""
+    """The env's seconds per action in the run's own config (:func:`run_config_file`)."""
     from ros_jackal_ext.envs.env_config import env_config
     from ros_jackal_ext.training.config import load_run_config
 
-    own = logdir.parent / "buffer" / "config.yaml"
-    file = own if own.is_file() else config
+    file = run_config_file(logdir, config)
     return env_config(load_run_config(file).env.kwargs, where=f"{file} env.kwargs").time_step
 
 
