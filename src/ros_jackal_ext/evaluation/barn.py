@@ -383,13 +383,16 @@ class BarnSettings:
     resume: bool = False
     backend: str = "sim"
     label: str = ""
+    lookahead: float | None = None
+    """Local goal distance along the plan (m; None: PlannerConfig's 1 m); with a planner."""
 
 
 def _journal_header(settings: BarnSettings, worlds: Sequence[BarnWorld]) -> dict[str, Any]:
     """What a resumed sweep must match: everything that changes a run's result."""
     return {"barn": 1, "model": str(settings.model), "worlds": str(settings.worlds.resolve()),
             "ids": [w.idx for w in worlds], "runs": settings.runs, "seed": settings.seed,
-            "planner": settings.planner, "backend": settings.backend}
+            "planner": settings.planner, "backend": settings.backend,
+            **({} if settings.lookahead is None else {"lookahead": settings.lookahead})}
 
 
 def _read_journal(file: Path) -> tuple[dict[str, Any], list[dict[str, Any]]]:
@@ -515,7 +518,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     Raises:
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
     """
-    from ros_jackal_ext.evaluation.planner import PlannerConfig, load_driver
+    from ros_jackal_ext.evaluation.planner import load_driver, planner_mode
     from ros_jackal_ext.evaluation.runner import (
         CLOCK_START_S,
         bag_name,
@@ -527,9 +530,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     if settings.runs < 1:
         msg = f"expected an integer >= 1, got {settings.runs}"
         raise ConfigError(msg, where="barn", field="--runs")
-    if settings.planner not in ("none", "global"):
-        msg = f"expected 'none' or 'global', got {settings.planner!r}"
-        raise ConfigError(msg, where="barn", field="--planner")
+    planner, recovery = planner_mode(settings.planner, settings.lookahead, "barn")
     ids = parse_ids(settings.ids) if settings.ids is not None else None
     worlds = load_barn_worlds(settings.worlds, ids)
     policy = load_driver(settings.model)  # a bad model fails before OUT is touched
@@ -548,10 +549,10 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
         log(f"resuming: {len(done)} runs in {journal}, {len(todo)} to go")
     if todo:
         backend = driver_backend(settings.backend, policy.time_step)
-        planner = PlannerConfig() if settings.planner == "global" else None
         score = barn_score()
         env, tap = make_eval_env(backend, score, planner, policy.sizes.stack_frame,
-                                 policy.time_step, success_radius=SUCCESS_RADIUS_M)
+                                 policy.time_step, success_radius=SUCCESS_RADIUS_M,
+                                 recovery=recovery)
         try:
             for w, run in todo:
                 start = start_pose(settings.seed, w.idx, run, settings.runs)
@@ -610,12 +611,13 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
     listing = out / "paths.yaml"  # compare redraws the worlds from it
     path_set = PathSet(tuple(_test_path(w) for w in worlds), "")
     atomic_write_text(listing, format_paths(path_set, "BARN worlds of this sweep (barn)."))
-    label = settings.label or ("BARN + planner" if settings.planner == "global" else "BARN")
+    label = settings.label or {"global": "BARN + planner",
+                               "recovery": "BARN + recovery"}.get(settings.planner, "BARN")
     meta = {"paths": str(listing.resolve()), "model": str(settings.model),
             "worlds": str(settings.worlds.resolve()), "ids": settings.ids or "all",
             "runs": settings.runs, "seed": settings.seed, "planner": settings.planner,
-            "backend": settings.backend, "protocol": "barn", "preset": ROW_PRESET,
-            "label": label, "source": "live"}
+            "lookahead": settings.lookahead, "backend": settings.backend, "protocol": "barn",
+            "preset": ROW_PRESET, "label": label, "source": "live"}
     rows = [dict(r) for r in write_result_dir(
         records, out, paths=PathSet(tuple(described), ""), score=preset(ROW_PRESET), meta=meta,
         title=f"BARN Challenge protocol: {Path(settings.model).name} on {len(worlds)} worlds",
@@ -640,8 +642,11 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--runs", type=int, default=1,
                    help="runs per world (default 1; > 1 jitters the start by 0.05 m/rad)")
     p.add_argument("--seed", type=int, default=0, help="seed of the jitter and the env")
-    p.add_argument("--planner", default="none", choices=("none", "global"),
-                   help="global: the mapless planner feeds a local goal (as evaluate)")
+    p.add_argument("--planner", default="none",
+                   help="none (default) | global: the mapless planner feeds a local goal (as "
+                        "evaluate) | recovery: DWA on that goal takes over a stuck robot")
+    p.add_argument("--lookahead", type=float, default=None, metavar="M",
+                   help="with a planner: local goal distance along the plan (default 1 m)")
     p.add_argument("--record-bags", type=Path, default=None, help="write one ROS 1 bag per run")
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted sweep in --out (same settings)")
@@ -655,7 +660,7 @@ def add_parser(subparsers: Any) -> None:
 def _barn(args: argparse.Namespace) -> int:
     summary = run_barn(BarnSettings(args.model, args.worlds, args.out, args.ids, args.runs,
                                     args.seed, args.planner, args.record_bags, args.resume,
-                                    args.backend, args.label))
+                                    args.backend, args.label, args.lookahead))
     print(report_line(summary))
     low, high = summary["success_ci95"]
     print(f"success 95 % CI {low:.3f}-{high:.3f} over {summary['runs']} runs -> {args.out}/"

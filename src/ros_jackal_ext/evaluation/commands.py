@@ -32,10 +32,11 @@ def add_parser(subparsers: Any) -> None:
     p = subparsers.add_parser("evaluate", help="run a policy on test paths, write tables + figures")
     p.add_argument("--model", required=True, help="policy file (safetensors, save_policy)")
     p.add_argument("--paths", required=True, help="path file, e.g. configs/paths/race.yaml")
-    p.add_argument("--planner", default="none", choices=("none", "global"),
-                   help="global: mapless grid planner feeds a 1 m local goal (Experiment 2)")
+    p.add_argument("--planner", default="none",
+                   help="none (default) | global: mapless grid planner feeds a 1 m local goal "
+                        "(Experiment 2) | recovery: DWA on that goal takes over a stuck robot")
     p.add_argument("--lookahead", type=float, default=None, metavar="M",
-                   help="with --planner global: local goal distance along the plan (default 1 m)")
+                   help="with a planner: local goal distance along the plan (default 1 m)")
     p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
     p.add_argument("--runs", type=int, default=1, help="runs per path (default 1)")
     p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")

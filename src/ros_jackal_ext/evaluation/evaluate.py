@@ -13,10 +13,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths, load_paths
-from ros_jackal_ext.evaluation.planner import PlannerConfig
+from ros_jackal_ext.evaluation.planner import planner_mode
 from ros_jackal_ext.evaluation.results import Row, write_result_dir
 from ros_jackal_ext.evaluation.runner import (
     CLOCK_START_S,
@@ -60,13 +59,9 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     """
     from ros_jackal_ext.envs.env_config import EnvConfig
     from ros_jackal_ext.evaluation.planner import load_driver
-
-    if settings.planner not in ("none", "global"):
-        msg = f"expected 'none' or 'global', got {settings.planner!r}"
-        raise ConfigError(msg, where="evaluate", field="--planner")
     from ros_jackal_ext.sim.randomization import parse_perturbation
 
-    planner = _planner_config(settings)
+    planner, recovery = planner_mode(settings.planner, settings.lookahead, "evaluate")
     score = preset(settings.preset)
     perturbation = parse_perturbation(settings.perturb, where="evaluate --perturb")
     path_set = load_paths(settings.paths)
@@ -81,7 +76,8 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     backend = driver_backend(settings.backend, policy.time_step)
     env, tap = make_eval_env(backend, score, planner,
                              policy.sizes.stack_frame, policy.time_step,
-                             domain_randomization=perturbation.as_dict() or None)
+                             domain_randomization=perturbation.as_dict() or None,
+                             recovery=recovery)
     success_radius = EnvConfig().success_radius
     records: list[RunRecord] = []
     clock = CLOCK_START_S
@@ -106,7 +102,8 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     finally:
         env.close()
         backend.close()  # the env does not own a backend it was handed (the ROS one's roslaunch)
-    label = settings.label or ("with planner" if settings.planner == "global" else "policy")
+    label = settings.label or {"global": "with planner",
+                               "recovery": "with recovery"}.get(settings.planner, "policy")
     meta = {"paths": str(Path(settings.paths).resolve()) if Path(settings.paths).is_file()
             else str(settings.paths), "model": str(settings.model), "preset": settings.preset,
             "planner": settings.planner, "runs": settings.runs, "seed": settings.seed,
@@ -117,18 +114,6 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     title = f"Evaluation: {Path(settings.model).name} on {Path(settings.paths).name}"
     write_result_dir(records, settings.out, paths=path_set, score=score, meta=meta, title=title)
     return records
-
-
-def _planner_config(settings: EvalSettings) -> PlannerConfig | None:
-    """The planner of --planner global with --lookahead applied; None without a planner."""
-    if settings.planner != "global":
-        if settings.lookahead is not None:
-            msg = f"expected --planner global with a lookahead, got --planner {settings.planner}"
-            raise ConfigError(msg, where="evaluate", field="--lookahead")
-        return None
-    if settings.lookahead is None:
-        return PlannerConfig()
-    return from_dict(PlannerConfig, {"lookahead": settings.lookahead}, where="evaluate")
 
 
 def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str | Path | None,

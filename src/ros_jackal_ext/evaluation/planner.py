@@ -23,6 +23,9 @@ only what the LiDAR has shown it:
 
 ``plan`` is an (N, 2) array in the odometry frame; a ROS adapter publishes it as nav_msgs/Path.
 
+``--planner recovery`` keeps the planner out of the driver's way until the driver is stuck
+(:class:`RecoveryConfig`); then DWA on its local goal drives (``runner.Recovery``).
+
 A dynamic-window local planner (Fox, Burgard & Thrun 1997) that drives wherever a policy does.
 
 The BARN Challenge's baseline is move_base's DWA local planner; ours is the same idea, reading
@@ -51,7 +54,7 @@ from scipy.ndimage import distance_transform_edt
 from scipy.signal import savgol_filter
 from skimage.graph import MCP_Geometric
 
-from ros_jackal_ext.config import spec
+from ros_jackal_ext.config import from_dict, spec
 from ros_jackal_ext.envs.observation import GOAL_SCALE, NUM_BEAMS
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos.nets import NetSizes
@@ -61,8 +64,9 @@ from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig, sensor_pose
 
-__all__ = ["DWA_NAME", "FREE", "OCCUPIED", "SHIELD_SUFFIX", "UNKNOWN", "DwaConfig", "DwaPolicy",
-           "GlobalPlanner", "PlannerConfig", "ShieldedPolicy", "load_driver"]
+__all__ = ["DWA_NAME", "FREE", "OCCUPIED", "PLANNER_MODES", "SHIELD_SUFFIX", "UNKNOWN",
+           "DwaConfig", "DwaPolicy", "GlobalPlanner", "PlannerConfig", "RecoveryConfig",
+           "ShieldedPolicy", "load_driver", "planner_mode"]
 
 UNKNOWN, FREE, OCCUPIED = -1, 0, 1
 
@@ -90,6 +94,47 @@ class PlannerConfig:
                             low=0.0)
     recenter_fraction: float = spec(0.5, doc="shift the window past this share of half-size",
                                     low=0.0, high=1.0, low_open=True)
+
+
+@dataclass(frozen=True)
+class RecoveryConfig:
+    """When the classical pair takes the robot over from its driver (``--planner recovery``).
+
+    Progress is a new least distance to the goal: one at least ``progress_m`` below every
+    distance before it. A robot without progress for ``window_s`` is stuck (a dead end or a gap
+    its shield will not pass, where it would wait out the 100 s), and the classical pair
+    drives it for the rest of the run. A run that makes progress never notices the rule.
+    """
+
+    window_s: float = spec(5.0, doc="sim seconds without progress that count as stuck",
+                           low=0.0, low_open=True)
+    progress_m: float = spec(0.5, doc="how much nearer the goal than ever before is progress (m)",
+                             low=0.0, low_open=True)
+
+
+PLANNER_MODES = ("none", "global", "recovery")
+"""``--planner`` values: no planner, the planner's local goal throughout (Experiment 2), or the
+planner with DWA as the recovery of a stuck driver (:class:`RecoveryConfig`)."""
+
+
+def planner_mode(name: str, lookahead: float | None, where: str
+                 ) -> tuple[PlannerConfig | None, RecoveryConfig | None]:
+    """The planner and recovery rule a ``--planner`` / ``--lookahead`` pair asks for.
+
+    Raises:
+        ConfigError: an unknown mode, or a lookahead without a planner (named, at ``where``).
+    """
+    if name not in PLANNER_MODES:
+        msg = f"expected one of {', '.join(PLANNER_MODES)}, got {name!r}"
+        raise ConfigError(msg, where=where, field="--planner")
+    if name == "none":
+        if lookahead is not None:
+            msg = f"expected --planner global or recovery with a lookahead, got --planner {name}"
+            raise ConfigError(msg, where=where, field="--lookahead")
+        return None, None
+    planner = (PlannerConfig() if lookahead is None
+               else from_dict(PlannerConfig, {"lookahead": lookahead}, where=where))
+    return planner, RecoveryConfig() if name == "recovery" else None
 
 
 class GlobalPlanner:

@@ -12,6 +12,9 @@ changes what the env is asked:
 * With ``planner="global"`` a :class:`LocalGoal` wrapper replaces the goal entries of each
   observation by the planner's local goal, rebuilt with the same observation function and the
   env's config, before any frame stacking; the policy never sees the final goal (Experiment 2).
+* With ``planner="recovery"`` a :class:`Recovery` wrapper lets the driver steer on the final
+  goal while the planner maps every scan; once the robot is stuck (``RecoveryConfig``), DWA on
+  the planner's local goal, the classical pair, drives for the rest of the run.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, SupportsFloat
 
 import gymnasium as gym
 import numpy as np
@@ -28,7 +31,13 @@ from ros_jackal_ext.envs.backends import Backend, Transition, make_backend
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
 from ros_jackal_ext.evaluation.path_sets import TestPath
-from ros_jackal_ext.evaluation.planner import GlobalPlanner, PlannerConfig
+from ros_jackal_ext.evaluation.planner import (
+    DwaConfig,
+    DwaPolicy,
+    GlobalPlanner,
+    PlannerConfig,
+    RecoveryConfig,
+)
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, ScoreConfig, measure
 from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World
@@ -37,8 +46,8 @@ from ros_jackal_ext.sim.scenario import Scenario
 if TYPE_CHECKING:  # rosbags loads only when bags are recorded
     from ros_jackal_ext.bags.recorder import BagRecorder
 
-__all__ = ["CLOCK_START_S", "LocalGoal", "Tap", "bag_name", "driver_backend", "make_eval_env",
-           "run_path"]
+__all__ = ["CLOCK_START_S", "LocalGoal", "Recovery", "Tap", "bag_name", "driver_backend",
+           "make_eval_env", "run_path"]
 
 CLOCK_START_S = 1.0
 """First bag stamp (s): ROS reads time 0 as 'no stamp'."""
@@ -110,14 +119,92 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
 
     def observation(self, observation: np.ndarray) -> np.ndarray:
         """Rebuild the observation with the planner's local goal in place of the final goal."""
+        assert self.planner is not None, "observation() before reset()"
+        return _planned_observation(self.tap, self.env_config, self.planner)
+
+
+class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
+    """Hand a stuck robot to the classical pair: DWA on the mapless planner's local goal.
+
+    The driver's commands pass through untouched and it sees the env's own observation (the
+    final goal), while the planner folds in every scan, so the map is ready when it is needed.
+    Once the robot has been ``window_s`` without progress (``RecoveryConfig``), every command is
+    DWA's, aimed at the planner's local goal, for the rest of the run: move_base's idea of a
+    recovery behaviour, with the pair that needs a map as the recovery of one that has a scan.
+
+    Args:
+        env: the evaluation env (not yet frame-stacked).
+        tap: the Tap the env drives, whose last transition the planner reads.
+        env_config: the env's config, which sets the observation's scaling.
+        time_step: the env's seconds per action (DWA's window is one period's reach).
+        planner: the planner's settings.
+        rule: when the robot counts as stuck.
+    """
+
+    def __init__(self, env: gym.Env[np.ndarray, np.ndarray], tap: Tap, env_config: EnvConfig,
+                 time_step: float, planner: PlannerConfig | None = None,
+                 rule: RecoveryConfig | None = None) -> None:
+        super().__init__(env)
+        self.tap = tap
+        self.env_config = env_config
+        self.config = planner or PlannerConfig()
+        self.rule = rule or RecoveryConfig()
+        self.dwa = DwaPolicy(DwaConfig(control_period=time_step))
+        self.planner: GlobalPlanner | None = None
+        self.recovering = False
+        """True from the step the robot was found stuck to the end of the run."""
+        self._goal = (0.0, 0.0)
+        self._best = (math.inf, 0.0)  # (least distance to the goal, sim time it was reached)
+        self._planned = np.zeros(0, dtype=np.float32)  # DWA's observation, once recovering
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
+              ) -> tuple[np.ndarray, dict[str, Any]]:
+        """Reset the env, start a fresh planner and give the driver the wheel."""
+        obs, info = self.env.reset(seed=seed, options=options)
+        goal = info["goal"]
+        self._goal = (goal.x, goal.y)
+        self.planner = GlobalPlanner(self._goal, info["pose"], self.config)
+        self.recovering = False
+        self._best = (math.inf, 0.0)
+        self._watch()
+        return obs, info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool,
+                                                dict[str, Any]]:
+        """Send the driver's command, or DWA's once the robot has been found stuck."""
+        assert self.planner is not None, "step() before reset()"
+        if self.recovering:
+            action = self.dwa(self._planned)
+        result = self.env.step(action)
+        self._watch()
+        return result
+
+    def _watch(self) -> None:
+        """Apply the stuck rule to the newest pose and map its scan (planning once stuck)."""
         last, planner = self.tap.last, self.planner
-        assert last is not None, "observation() before reset()"
-        assert planner is not None, "observation() before reset()"
-        # The robot's belief: its odometry when it drifts (domain randomization), as the env's.
+        assert last is not None, "step() before reset()"
+        assert planner is not None, "step() before reset()"
         pose = last.odometry if last.odometry is not None else last.pose
-        local = planner.update(pose, last.scan, last.time)
-        return build_observation(self.env_config, last.scan, pose, local[0] - pose.x,
-                                 local[1] - pose.y, *self.tap.command)
+        distance = math.hypot(self._goal[0] - pose.x, self._goal[1] - pose.y)
+        if distance <= self._best[0] - self.rule.progress_m or math.isinf(self._best[0]):
+            self._best = (distance, last.time)
+        elif last.time - self._best[1] >= self.rule.window_s:
+            self.recovering = True
+        if self.recovering:  # DWA's observation: the scan folded in, replanned when due
+            self._planned = _planned_observation(self.tap, self.env_config, planner)
+        else:
+            planner.integrate_scan(pose, last.scan)
+
+
+def _planned_observation(tap: Tap, env_config: EnvConfig, planner: GlobalPlanner) -> np.ndarray:
+    """The observation of the tap's last transition with the planner's local goal as its goal."""
+    last = tap.last
+    assert last is not None, "observation before reset()"
+    # The robot's belief: its odometry when it drifts (domain randomization), as the env's.
+    pose = last.odometry if last.odometry is not None else last.pose
+    local = planner.update(pose, last.scan, last.time)
+    return build_observation(env_config, last.scan, pose, local[0] - pose.x,
+                             local[1] - pose.y, *tap.command)
 
 
 def driver_backend(name: str, time_step: float) -> Backend:
@@ -132,11 +219,14 @@ def driver_backend(name: str, time_step: float) -> Backend:
 def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,
                   stack_frame: int, time_step: float = 0.2, *,
                   success_radius: float | None = None,
-                  domain_randomization: dict[str, Any] | str | None = None
+                  domain_randomization: dict[str, Any] | str | None = None,
+                  recovery: RecoveryConfig | None = None
                   ) -> tuple[gym.Env[np.ndarray, np.ndarray], Tap]:
     """The env for evaluation: no collision cap, a step cap at the preset's time limit.
 
-    With a ``planner`` config the policy sees the mapless planner's local goal (Experiment 2).
+    With a ``planner`` config the policy sees the mapless planner's local goal (Experiment 2);
+    with a ``recovery`` rule as well, it sees the final goal until the rule finds the robot
+    stuck, and then DWA on the planner's local goal drives (:class:`Recovery`).
     ``success_radius`` (m) is where the env ends a run at the goal (None: EnvConfig's 0.5 m;
     the BARN protocol uses 1 m). ``domain_randomization`` (the env's kwarg: a preset or a dict)
     perturbs the runs (``evaluate --perturb``); None keeps the perfect simulator.
@@ -152,7 +242,9 @@ def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig |
     base = MotionControlContinuousLaser(backend=tap, max_collision=2**31 - 1, max_step=max_step,
                                         time_step=time_step, task="fixed", **radius)
     env: gym.Env[np.ndarray, np.ndarray] = base
-    if planner is not None:
+    if recovery is not None:
+        env = Recovery(env, tap, base.config, time_step, planner, recovery)
+    elif planner is not None:
         env = LocalGoal(env, tap, base.config, planner)
     if stack_frame > 1:
         env = StackFrame(env, stack_frame)
@@ -254,7 +346,7 @@ def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[n
 def _plan_source(env: gym.Env[np.ndarray, np.ndarray]) -> Callable[[], np.ndarray | None]:
     layer: Any = env
     while isinstance(layer, gym.Wrapper):
-        if isinstance(layer, LocalGoal):
+        if isinstance(layer, LocalGoal | Recovery):
             wrapper = layer
             return lambda: None if wrapper.planner is None else wrapper.planner.plan
         layer = layer.env
