@@ -114,3 +114,35 @@ def test_load_driver_puts_a_named_policy_behind_the_shield(tmp_path):
     assert DwaPolicy().time_step == 0.2
     with pytest.raises(ConfigError, match=r"dwa\.control_period: expected the policy's period"):
         ShieldedPolicy(load_policy(path), DwaPolicy())
+
+
+def _boxed_in() -> tuple[np.ndarray, Simulator]:
+    """Facing a wall 0.1 m from the bumper: no forward arc and no turn in place clears 8 cm."""
+    wall = World("wall", boxes=(Box("wall", 0.254 + 0.1 + 0.1, 0.0, 0.0, 0.2, 4.0),))
+    return _obs(wall, Pose2D(0.0, 0.0, 0.0), (4.0, 0.0))
+
+
+def test_boxed_in_it_stands_still_unless_told_to_move_and_then_backs_out():
+    from ros_jackal_ext.evaluation.planner import DwaConfig
+
+    obs, sim = _boxed_in()
+    v, w = DwaPolicy()(obs)
+    assert v == 0.0
+    assert abs(w) < DwaConfig().min_turn  # the local minimum: standing still scores best
+    moving = DwaPolicy(DwaConfig(reverse_v=0.5, standstill=False))
+    v, w = moving(obs)
+    assert -0.5 <= v < 0.0
+    for _ in range(6):  # the reverse arc held 1.2 s does not touch
+        assert not sim.step(float(v), float(w), 0.2).collided
+
+
+def test_remembered_points_bound_the_arcs_as_the_scan_does():
+    from ros_jackal_ext.evaluation.planner import DwaConfig
+
+    obs, _ = _boxed_in()
+    moving = DwaPolicy(DwaConfig(reverse_v=0.5, standstill=False))
+    # a wall 0.35 m behind, outside the LiDAR's 270 degrees: only the map knows it
+    behind = np.stack([np.full(81, -0.254 - 0.1), np.linspace(-2.0, 2.0, 81)], axis=1)
+    v, w = moving(obs, behind)
+    assert (v, w) == (0.0, 0.0)  # nothing that moves is admissible now: it stands
+    assert moving(obs)[0] < 0.0  # without the memory it backs into the wall

@@ -82,3 +82,20 @@ def test_window_rolls_with_the_robot_and_keeps_what_it_saw():
     assert planner.origin[0] == pytest.approx(-1.0)
     box_cell = planner.cell(np.array([0.91, 0.0]))
     assert planner.grid[tuple(box_cell)] == OCCUPIED
+
+
+def test_occupied_near_gives_remembered_hits_in_the_base_frame():
+    # seen from the start, then the robot turns its back on the box: the map still has it
+    box = Box("b", 1.0, 0.0, 0.0, 0.2, 0.2)
+    sim = Simulator(World("box", boxes=(box,)), seed=0)
+    start = Pose2D(0.0, 0.0, 0.0)
+    sim.set_pose(start)
+    planner = GlobalPlanner((20.0, 0.0), start)
+    planner.integrate_scan(start, sim.scan())
+    facing_away = Pose2D(0.0, 0.0, math.pi)
+    points = planner.occupied_near(facing_away, 2.0)
+    assert len(points) > 3
+    # the box's near face (x = 0.9 in the world) lies 0.9 m behind the turned robot
+    np.testing.assert_allclose(points[:, 0], -0.9, atol=0.05)
+    assert np.abs(points[:, 1]).max() <= 0.1 + 0.05
+    assert len(planner.occupied_near(facing_away, 0.5)) == 0  # outside the radius

@@ -169,6 +169,23 @@ class GlobalPlanner:
         """World (x, y) of cell centres for (..., 2) (row, col) indices."""
         return self.origin + (np.asarray(rc)[..., ::-1] + 0.5) * self.config.resolution
 
+    def occupied_near(self, pose: Pose2D, radius: float) -> np.ndarray:
+        """Marked cells within ``radius`` of ``pose``, as (K, 2) points in its base frame.
+
+        The map remembers what the scan has stopped showing: what lies behind the robot,
+        outside the LiDAR's 270 degrees, where a robot backing out would go.
+        """
+        n = self.grid.shape[0]
+        lo = np.clip(self.cell(np.array([pose.x - radius, pose.y - radius])), 0, n)
+        hi = np.clip(self.cell(np.array([pose.x + radius, pose.y + radius])) + 1, 0, n)
+        rows, cols = np.nonzero(self.grid[lo[0]:hi[0], lo[1]:hi[1]] == OCCUPIED)
+        xy = self.cell_centres(np.stack([rows + lo[0], cols + lo[1]], axis=1))
+        dx, dy = xy[:, 0] - pose.x, xy[:, 1] - pose.y
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        local = np.stack([c * dx + s * dy, c * dy - s * dx], axis=1)
+        near: np.ndarray = local[np.hypot(local[:, 0], local[:, 1]) <= radius]
+        return near
+
     def integrate_scan(self, pose: Pose2D, scan: np.ndarray) -> None:
         """Raytrace free space and mark hits of one scan taken at ``pose``."""
         self._recenter(pose)
@@ -314,6 +331,15 @@ class DwaConfig:
     clearance_cap: float = spec(0.5, doc="clearance beyond this earns nothing more (m)", low=0.0,
                                 low_open=True)
     speed_weight: float = spec(0.2, doc="reward per m/s of forward speed")
+    reverse_v: float = spec(0.0, doc="fastest reverse the window reaches (m/s); 0: none",
+                            low=0.0)
+    """min_v is the env's action box, which the observation's last command is scaled by."""
+    standstill: bool = spec(True, doc="standing still (v 0, |w| < min_turn) may be chosen")
+    """False: only when no pair that moves is admissible. A DWA boxed in where every forward
+    arc comes too near scores standing still best and, seeing nothing new, stands for good
+    (a local minimum); made to move, it turns or backs out (with ``reverse_v``)."""
+    min_turn: float = spec(0.3, doc="slowest turn in place that counts as moving (rad/s)",
+                           low=0.0)
 
 
 class DwaPolicy:
@@ -357,18 +383,30 @@ class DwaPolicy:
         x, y, yaw = _arcs(np.array([v]), np.array([w]), times)
         return float(self._clearance(points, x, y, yaw)[0])
 
-    def __call__(self, obs: np.ndarray) -> np.ndarray:
-        """The chosen twist for one observation (724 values)."""
+    def __call__(self, obs: np.ndarray, remembered: np.ndarray | None = None) -> np.ndarray:
+        """The chosen twist for one observation (724 values).
+
+        ``remembered``: more obstacle points (K, 2) in the base frame that every arc must
+        clear as it clears the scan's (a map's memory of what the scan no longer shows).
+        """
         cfg = self.config
         points, goal, v0, w0 = self.decode(obs)
+        if remembered is not None:
+            points = np.concatenate([points, remembered])
         dv, dw = self.robot.max_accel_v * cfg.control_period, \
             self.robot.max_accel_w * cfg.control_period
-        v = np.linspace(max(0.0, v0 - dv), max(0.0, min(cfg.max_v, v0 + dv)), cfg.v_samples)
+        floor = max(cfg.min_v, -cfg.reverse_v)
+        v = np.linspace(max(floor, v0 - dv), max(floor, min(cfg.max_v, v0 + dv)), cfg.v_samples)
+        if v[0] < 0.0 < v[-1]:  # a window that reaches back keeps stopping among its choices
+            v = np.union1d(v, [0.0])
         w = np.linspace(max(cfg.min_w, w0 - dw), min(cfg.max_w, w0 + dw), cfg.w_samples)
         vv, ww = (a.reshape(-1) for a in np.meshgrid(v, w, indexing="ij"))  # [M]
         x, y, yaw = _arcs(vv, ww, self._times)  # [M, T]
         clearance = self._clearance(points, x, y, yaw)  # [M]
         ok = clearance > cfg.margin
+        if not cfg.standstill:  # move if any pair that moves is admissible
+            moving = ok & ((np.abs(vv) > 1e-6) | (np.abs(ww) >= cfg.min_turn))
+            ok = moving if moving.any() else ok
         if not ok.any():
             return self._recover(points, goal)
         dist0 = math.hypot(*goal)

@@ -123,6 +123,12 @@ class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
         return _planned_observation(self.tap, self.env_config, self.planner)
 
 
+RECOVERY_REVERSE_V = 0.5
+"""Fastest reverse of the recovery's DWA (m/s)."""
+REMEMBER_M = 2.0
+"""Radius of the map's obstacles the recovery's arcs must clear (m): a 1.2 s arc at 1.5 m/s."""
+
+
 class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
     """Hand a stuck robot to the classical pair: DWA on the mapless planner's local goal.
 
@@ -149,13 +155,17 @@ class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
         self.env_config = env_config
         self.config = planner or PlannerConfig()
         self.rule = rule or RecoveryConfig()
-        self.dwa = DwaPolicy(DwaConfig(control_period=time_step))
+        # It must not stand still where the driver did, and may back out of where it stands,
+        # slowly (as move_base's recoveries do).
+        self.dwa = DwaPolicy(DwaConfig(control_period=time_step, reverse_v=RECOVERY_REVERSE_V,
+                                       standstill=False))
         self.planner: GlobalPlanner | None = None
         self.recovering = False
         """True from the step the robot was found stuck to the end of the run."""
         self._goal = (0.0, 0.0)
         self._best = (math.inf, 0.0)  # (least distance to the goal, sim time it was reached)
         self._planned = np.zeros(0, dtype=np.float32)  # DWA's observation, once recovering
+        self._pose = Pose2D(0.0, 0.0, 0.0)  # the robot's belief at the last transition
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
               ) -> tuple[np.ndarray, dict[str, Any]]:
@@ -173,8 +183,8 @@ class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
                                                 dict[str, Any]]:
         """Send the driver's command, or DWA's once the robot has been found stuck."""
         assert self.planner is not None, "step() before reset()"
-        if self.recovering:
-            action = self.dwa(self._planned)
+        if self.recovering:  # arcs clear the map's obstacles too: backing out is blind
+            action = self.dwa(self._planned, self.planner.occupied_near(self._pose, REMEMBER_M))
         result = self.env.step(action)
         self._watch()
         return result
@@ -184,7 +194,7 @@ class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
         last, planner = self.tap.last, self.planner
         assert last is not None, "step() before reset()"
         assert planner is not None, "step() before reset()"
-        pose = last.odometry if last.odometry is not None else last.pose
+        pose = self._pose = last.odometry if last.odometry is not None else last.pose
         distance = math.hypot(self._goal[0] - pose.x, self._goal[1] - pose.y)
         if distance <= self._best[0] - self.rule.progress_m or math.isinf(self._best[0]):
             self._best = (distance, last.time)
