@@ -180,6 +180,37 @@ def test_bad_ids_on_the_command_line_are_one_line(tmp_path, tiny_policy, capsys)
     assert "Traceback" not in err
 
 
+@pytest.mark.parametrize(("option", "value"), [("--planner", "astar"), ("--lookahead", "2")])
+def test_bad_planner_options_on_the_command_line_are_one_line(tmp_path, tiny_policy, capsys,
+                                                              option, value):
+    folder = barn_folder(tmp_path / "b")
+    code = main(["barn", "--model", str(tiny_policy), "--worlds", str(folder), option, value,
+                 "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.count("\n") == 1
+    assert option in err
+    assert "Traceback" not in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_recovery_sweep_records_its_planner_and_resumes_only_with_it(tmp_path):
+    folder = barn_folder(tmp_path / "b")
+    out = tmp_path / "out"
+    summary = run_barn(BarnSettings("dwa", folder, out, planner="recovery", lookahead=2.0),
+                       log=lambda _: None)
+    assert summary["runs"] == 2
+    meta = json.loads((out / "meta.json").read_text())
+    assert (meta["planner"], meta["lookahead"], meta["label"]) == ("recovery", 2.0,
+                                                                  "BARN + recovery")
+    header = json.loads((out / JOURNAL).read_text().splitlines()[0])
+    assert (header["planner"], header["lookahead"]) == ("recovery", 2.0)
+    for planner, lookahead in (("global", 2.0), ("recovery", None)):
+        with pytest.raises(ConfigError, match="--resume"):
+            run_barn(BarnSettings("dwa", folder, out, planner=planner, lookahead=lookahead,
+                                  resume=True))
+
+
 def test_missing_path_file_is_named_before_any_run(tmp_path, tiny_policy):
     folder = barn_folder(tmp_path / "b")
     (folder / "path_files" / "path_1.npy").unlink()

@@ -104,3 +104,29 @@ def test_lookahead_needs_the_planner_and_a_valid_distance(tiny_policy, tmp_path)
                               lookahead=-1.0))
     assert not (tmp_path / "a").exists()
     assert not (tmp_path / "b").exists()
+
+
+def test_evaluate_hands_a_standing_policy_to_the_recovery(tmp_path):
+    import json
+
+    import torch
+
+    from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
+    from ros_jackal_ext.rl_algos.serialize import save_policy
+
+    actor = Actor(NetSizes(hidden=32))
+    with torch.no_grad():  # tanh(0) everywhere: the middle of a symmetric box, (0, 0)
+        for param in actor.parameters():
+            param.zero_()
+    still = tmp_path / "still.safetensors"
+    save_policy(still, actor, [-1.0, -3.14], [1.0, 3.14], 0.2)
+    paths = tmp_path / "paths.yaml"
+    paths.write_text(PATHS)
+    alone = evaluate(EvalSettings(still, paths, tmp_path / "none"))
+    rescued = evaluate(EvalSettings(still, paths, tmp_path / "rec", planner="recovery"))
+    assert all(r.metrics.distance < 1e-6 for r in alone)
+    assert all(r.metrics.distance > 1.0 for r in rescued)
+    assert any(r.metrics.reached for r in rescued)
+    meta = json.loads((tmp_path / "rec" / "meta.json").read_text())
+    assert (meta["planner"], meta["label"], meta["lookahead"]) == ("recovery", "with recovery",
+                                                                  1.0)
