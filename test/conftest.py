@@ -45,6 +45,18 @@ def random_policy(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def still_policy(tmp_path_factory):
+    """An actor whose every weight is 0: tanh(0), the middle of its symmetric box, (0, 0)."""
+    actor = Actor(NetSizes(hidden=32))
+    with torch.no_grad():
+        for param in actor.parameters():
+            param.zero_()
+    path = tmp_path_factory.mktemp("policy") / "still.safetensors"
+    save_policy(path, actor, [-1.0, -3.14], [1.0, 3.14], 0.2)
+    return path
+
+
+@pytest.fixture(scope="session")
 def tiny_policy(random_policy):
     """A random-initialised actor (seed 0) of the 5 Hz every model before time_step had."""
     return random_policy()

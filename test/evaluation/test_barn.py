@@ -382,14 +382,17 @@ def test_runs_step_at_the_policy_files_period(tmp_path, tiny_policy, ten_hz_poli
 
 
 @pytest.mark.ros
-@pytest.mark.parametrize("period", [0.2, 0.1])
+@pytest.mark.parametrize(("period", "planner"), [(0.2, "global"), (0.1, "global"),
+                                                 (0.2, "recovery")])
 def test_ros_backend_gives_the_in_process_results(tmp_path, tiny_policy, ten_hz_policy,
-                                                  monkeypatch, period):
+                                                  still_policy, monkeypatch, period, planner):
     """``--backend ros`` (a private roscore + lock-step sim node) runs the same protocol.
 
     A 10 Hz policy needs the launched node to run 0.1 s lock-step periods. Its twice as many
     steps through the messages' float conversions may move a printed digit, so it is compared
-    to 1e-3; at 5 Hz the files are identical.
+    to 1e-3; at 5 Hz the files are identical. The recovery reads the same transitions the
+    planner does, so it too cannot tell the backends apart: a policy that stands still is
+    taken over after 5 s and driven to the goal either way.
     """
     from ros_jackal_ext.paths import package_root
 
@@ -397,9 +400,11 @@ def test_ros_backend_gives_the_in_process_results(tmp_path, tiny_policy, ten_hz_
         pytest.skip("catkin workspace not built (run ./setup.sh)")
     monkeypatch.setenv("PATH", "/usr/bin:" + os.environ["PATH"])
     folder = barn_folder(tmp_path / "b", ids=(0,))
-    model = ten_hz_policy if period == 0.1 else tiny_policy
+    model = {0.1: ten_hz_policy, 0.2: tiny_policy}[period]
+    if planner == "recovery":
+        model = still_policy
     for backend in ("sim", "ros"):
-        run_barn(BarnSettings(str(model), folder, tmp_path / backend, planner="global",
+        run_barn(BarnSettings(str(model), folder, tmp_path / backend, planner=planner,
                               backend=backend), log=lambda _: None)
     sim, ros = ((tmp_path / b / "results.csv").read_text() for b in ("sim", "ros"))
     if period == 0.2:
@@ -413,3 +418,6 @@ def test_ros_backend_gives_the_in_process_results(tmp_path, tiny_policy, ten_hz_
             assert ros_row[key] == value, key
     (entry,) = journal_runs(tmp_path / "ros")
     np.testing.assert_allclose(np.diff(entry["times"]), period, atol=1e-6)
+    if planner == "recovery":
+        assert sim_row["status"] == "succeeded"
+        assert len(entry["plan"]) > 2  # the planner took over

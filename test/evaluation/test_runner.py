@@ -106,20 +106,10 @@ def test_lookahead_needs_the_planner_and_a_valid_distance(tiny_policy, tmp_path)
     assert not (tmp_path / "b").exists()
 
 
-def test_evaluate_hands_a_standing_policy_to_the_recovery(tmp_path):
+def test_evaluate_hands_a_standing_policy_to_the_recovery(tmp_path, still_policy):
     import json
 
-    import torch
-
-    from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
-    from ros_jackal_ext.rl_algos.serialize import save_policy
-
-    actor = Actor(NetSizes(hidden=32))
-    with torch.no_grad():  # tanh(0) everywhere: the middle of a symmetric box, (0, 0)
-        for param in actor.parameters():
-            param.zero_()
-    still = tmp_path / "still.safetensors"
-    save_policy(still, actor, [-1.0, -3.14], [1.0, 3.14], 0.2)
+    still = still_policy
     paths = tmp_path / "paths.yaml"
     paths.write_text(PATHS)
     alone = evaluate(EvalSettings(still, paths, tmp_path / "none"))
