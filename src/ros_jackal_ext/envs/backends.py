@@ -63,6 +63,11 @@ class Transition(NamedTuple):
     dynamic_collision_count: int = 0
     """Contact events with moving obstacles since the reset (part of ``collision_count``)."""
 
+    @property
+    def believed(self) -> Pose2D:
+        """The pose the robot believes in: ``odometry`` when it drifts, else ``pose``."""
+        return self.odometry if self.odometry is not None else self.pose
+
 
 @runtime_checkable
 class Backend(Protocol):

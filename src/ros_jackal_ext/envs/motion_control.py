@@ -280,7 +280,7 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
 
     def _believed(self, transition: Transition) -> tuple[Pose2D, float, float]:
         """The pose the policy sees (odometry when it drifts) and the goal offset from it."""
-        pose = transition.odometry if transition.odometry is not None else transition.pose
+        pose = transition.believed
         return pose, self._goal.x - pose.x, self._goal.y - pose.y
 
     def _task(self, name: str, world: World) -> tuple[Pose2D, Pose2D]:

@@ -162,7 +162,6 @@ class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
         self.planner: GlobalPlanner | None = None
         self.recovering = False
         """True from the step the robot was found stuck to the end of the run."""
-        self._goal = (0.0, 0.0)
         self._best = (math.inf, 0.0)  # (least distance to the goal, sim time it was reached)
         self._planned = np.zeros(0, dtype=np.float32)  # DWA's observation, once recovering
         self._pose = Pose2D(0.0, 0.0, 0.0)  # the robot's belief at the last transition
@@ -172,8 +171,7 @@ class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
         """Reset the env, start a fresh planner and give the driver the wheel."""
         obs, info = self.env.reset(seed=seed, options=options)
         goal = info["goal"]
-        self._goal = (goal.x, goal.y)
-        self.planner = GlobalPlanner(self._goal, info["pose"], self.config)
+        self.planner = GlobalPlanner((goal.x, goal.y), info["pose"], self.config)
         self.recovering = False
         self._best = (math.inf, 0.0)
         self._watch()
@@ -194,8 +192,8 @@ class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
         last, planner = self.tap.last, self.planner
         assert last is not None, "step() before reset()"
         assert planner is not None, "step() before reset()"
-        pose = self._pose = last.odometry if last.odometry is not None else last.pose
-        distance = math.hypot(self._goal[0] - pose.x, self._goal[1] - pose.y)
+        pose = self._pose = last.believed
+        distance = math.hypot(planner.goal[0] - pose.x, planner.goal[1] - pose.y)
         if distance <= self._best[0] - self.rule.progress_m or math.isinf(self._best[0]):
             self._best = (distance, last.time)
         elif last.time - self._best[1] >= self.rule.window_s:
@@ -210,8 +208,7 @@ def _planned_observation(tap: Tap, env_config: EnvConfig, planner: GlobalPlanner
     """The observation of the tap's last transition with the planner's local goal as its goal."""
     last = tap.last
     assert last is not None, "observation before reset()"
-    # The robot's belief: its odometry when it drifts (domain randomization), as the env's.
-    pose = last.odometry if last.odometry is not None else last.pose
+    pose = last.believed  # odometry when it drifts (domain randomization), as the env's
     local = planner.update(pose, last.scan, last.time)
     return build_observation(env_config, last.scan, pose, local[0] - pose.x,
                              local[1] - pose.y, *tap.command)
