@@ -15,7 +15,11 @@ survives a change of kernel:
 - Under bf16 autocast the 8-bit mantissa rounds differently when the kernel changes (AMX on the
   recording Xeon, AVX512-BF16 on an AMD EPYC moves a bias's change by up to 8 %), so the norm gets
   15 %, while the median entry still has to agree to 1 %.
-- The logged losses and Q means agree to 1e-5 relative in fp32 and 1e-2 in bf16.
+- The logged losses and Q means agree to 1e-5 relative in fp32 and 1e-2 in bf16. The actor
+  loss is -Q(s, pi(s)), a mean of values the size of the Q means, which can come out near 0
+  (7e-4 against Q means of 0.13 in the fourth bf16 update): its error scales with the Q values,
+  not with itself, so it is measured against the Q means (an AVX2-only EPYC's bf16 kernels put
+  it 2 % off itself, 1e-4 of the Q means).
 """
 
 from dataclasses import dataclass
@@ -83,9 +87,11 @@ def test_update_matches_the_golden_tensors(golden, tag):
         rounding = ROUNDING_ULPS * torch.finfo(torch.float32).eps * weights[name].double().norm()
         got_norm = deltas[name].double().norm().item()
         assert abs(got_norm - want_norm) <= tol.norm * want_norm + rounding.item(), name
+    q_scale = max(golden[f"{tag}/info/{key}"].abs().max().item() for key in ("Q1_mean", "Q2_mean"))
     for key in INFO_KEYS:
         want, got = golden[f"{tag}/info/{key}"], infos[key]
-        torch.testing.assert_close(got, want, rtol=tol.info, atol=1e-7, equal_nan=True,
+        atol = tol.info * q_scale if key == "Actor_loss" else 1e-7
+        torch.testing.assert_close(got, want, rtol=tol.info, atol=atol, equal_nan=True,
                                    msg=lambda m, key=key: f"{key}: {m}")
 
 
