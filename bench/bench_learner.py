@@ -3,8 +3,11 @@
 Both sides run the thesis network (actor 724 -> 512x4 -> 2, twin critics of 4x512 hidden layers),
 batch 128, actor update every 2nd step, and sample from a pre-filled replay buffer inside the
 timed loop (SB3's ``model.train(gradient_steps=N, batch_size=128)`` does). A last row runs the
-network and batch of configs/td3_extended_fast.yaml. Rounds are interleaved so load from other
-processes hits every variant alike; the table reports the median round. Usage::
+network and batch of configs/td3_extended_fast.yaml, as ``td3.bf16: auto`` resolves it, and an
+``auto`` row shows what the default picks for the thesis network on this machine (its start-up
+measurement is not timed). Every table names the CPU and whether it has native bf16: emulated
+bf16 ran the thesis update 24x slower than fp32 (issue 25). Rounds are interleaved so load from
+other processes hits every variant alike; the table reports the median round. Usage::
 
     .venv/bin/python bench/bench_learner.py [--updates 300] [--rounds 3] [--threads 2]
     .venv/bin/python bench/bench_learner.py --device cuda --batch 128 1024   # on a GPU
@@ -26,6 +29,7 @@ from stable_baselines3 import TD3 as SB3TD3
 from stable_baselines3.common.logger import Logger
 
 from ros_jackal_ext.rl_algos import TD3, ReplayBuffer, TD3Config
+from ros_jackal_ext.rl_algos.precision import device_name, native_bf16
 from ros_jackal_ext.training.config import load_run_config
 
 OBS_DIM, ACTION_DIM, BATCH, ROWS = 724, 2, 128, 20_000
@@ -70,7 +74,7 @@ def variants(rng: np.random.Generator, batch: int, device: str
     """name -> (run n updates, samples per update)."""
     buf = fill_ours(rng)
     ours = {bf16: TD3(TD3Config(bf16=bf16, batch_size=batch, device=device))
-            for bf16 in (False, True)}
+            for bf16 in (False, True, "auto")}
     fast_cfg = load_run_config(FAST_CONFIG).td3
     fast = TD3(dataclasses.replace(fast_cfg, device=device))
 
@@ -87,8 +91,10 @@ def variants(rng: np.random.Generator, batch: int, device: str
                  f"laser_pool {fast_cfg.laser_pool}, batch {fast_cfg.batch_size})")
     return {"SB3 TD3 (fp32)": (lambda n: model.train(gradient_steps=n, batch_size=batch), batch),
             "ours, fp32": (run_ours(ours[False]), batch),
-            "ours, bf16 autocast (default)": (run_ours(ours[True]), batch),
-            fast_name: (run_ours(fast), fast_cfg.batch_size)}
+            "ours, bf16 autocast": (run_ours(ours[True]), batch),
+            f"ours, auto (the default: picked {ours['auto'].precision.name})":
+                (run_ours(ours["auto"]), batch),
+            f"{fast_name}, auto: {fast.precision.name}": (run_ours(fast), fast_cfg.batch_size)}
 
 
 def main() -> None:
@@ -122,9 +128,11 @@ def table(args: argparse.Namespace, batch: int) -> None:
                 torch.cuda.synchronize()
             rates[name].append(args.updates / (time.perf_counter() - start))
     base = statistics.median(rates["SB3 TD3 (fp32)"])
-    where = torch.cuda.get_device_name() if args.device == "cuda" else f"{args.threads} threads"
-    print(f"torch {torch.__version__}, {args.device} ({where}), thesis batch {batch}, "
-          f"{args.updates} updates x {args.rounds} rounds (median)\n")
+    device = torch.device(args.device)
+    bf16 = "native bf16" if native_bf16(device) else "no native bf16 (emulated)"
+    print(f"torch {torch.__version__}, {args.device}: {device_name(device)}, {bf16}, "
+          f"{args.threads} threads, thesis batch {batch}, {args.updates} updates x "
+          f"{args.rounds} rounds (median)\n")
     print("| learner | updates/s | samples/s | vs SB3 |")
     print("|---|---:|---:|---:|")
     for name, values in rates.items():

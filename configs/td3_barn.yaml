@@ -154,7 +154,7 @@ td3:
   obs_dim: 724                  # 720 beams + goal (2) + last action (2): the env is unchanged
   action_dim: 2
   buffer_size: 800000           # transitions (observation rows)
-  bf16: false                   # thesis true: at 128 wide, casts cost more than bf16 saves
+  bf16: auto                    # at 128 wide bf16 measured slower even with AMX: auto keeps fp32
   seed: 14
 training:
   max_steps: 400000             # env steps (also the exploration schedule's length)

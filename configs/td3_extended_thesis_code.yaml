@@ -48,6 +48,7 @@ td3:
   obs_dim: 724                  # 720 beams + goal (2) + last action (2)
   action_dim: 2
   buffer_size: 800000           # transitions (observation rows)
+  bf16: auto                    # bf16 autocast only where native and measured faster (2x with AMX)
   seed: 14
 training:
   max_steps: 4000000            # env steps

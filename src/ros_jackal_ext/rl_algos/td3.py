@@ -11,7 +11,7 @@ from __future__ import annotations
 import copy
 import logging
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import torch
@@ -22,6 +22,7 @@ from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos import serialize
 from ros_jackal_ext.rl_algos.actions import explore
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes, TwinCritic
+from ros_jackal_ext.rl_algos.precision import Precision, choose_precision
 from ros_jackal_ext.rl_algos.replay import Batch
 
 __all__ = ["TD3", "TD3Config", "resolve_device", "soft_update"]
@@ -75,10 +76,12 @@ class TD3Config:
     """Action components (v, w)."""
     buffer_size: int = spec(800_000, low=2)
     """Replay buffer capacity in observation rows."""
-    bf16: bool = spec(True)
-    """Run forward/backward passes under CPU bfloat16 autocast.
+    bf16: bool | Literal["auto"] = spec("auto")
+    """Run forward/backward passes under bfloat16 autocast: true, false, or auto.
 
-    Losses, Adam and targets stay fp32."""
+    auto: only where the device has native bf16 and a short measurement on this network finds
+    it faster (rl_algos/precision.py); emulated bf16 ran the thesis update 24x slower than fp32.
+    Losses, Adam and targets stay fp32 either way."""
     seed: int = spec(0, low=0)
     """Seed of the network initialisation and the target-noise generator."""
     device: str = spec("auto", choices=("auto", "cpu", "cuda"))
@@ -128,9 +131,12 @@ def soft_update(target: nn.Module, source: nn.Module, tau: float) -> None:
 class TD3:
     """Actor, twin critic, their targets and Adam optimisers; :meth:`update` is Algorithm 1."""
 
-    def __init__(self, config: TD3Config) -> None:
+    def __init__(self, config: TD3Config, precision: Precision | None = None) -> None:
+        """Build the networks; ``precision`` is a choice made earlier (a resumed run's), else
+        ``config.bf16`` is resolved here (``auto`` measures for a few seconds)."""
         self.config = config
         self.device = resolve_device(config.device)
+        self.precision = precision or choose_precision(config, self.device)
         with torch.random.fork_rng(devices=[]):  # seed the initialisation, not the process
             torch.manual_seed(config.seed)  # on the CPU, so every device starts from one init
             self.actor = Actor(config.sizes).to(self.device)
@@ -162,7 +168,8 @@ class TD3:
         cfg = self.config
         if self.device.type != "cpu":  # sampled on the CPU; one copy of the batch per update
             batch = Batch(*(t.to(self.device, non_blocking=True) for t in batch))
-        autocast = torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=cfg.bf16)
+        autocast = torch.autocast(self.device.type, dtype=torch.bfloat16,
+                                  enabled=self.precision.bf16)
         self.num_updates += 1
         with torch.no_grad():
             # eq 2.8: target policy smoothing, noise clipped to [-c, c] and the action to [-1, 1]
@@ -222,7 +229,8 @@ class TD3:
     def state_tensors(self) -> tuple[dict[str, torch.Tensor], dict[str, Any]]:
         """All learner state: networks, targets, both Adams, the noise RNG; plus JSON metadata."""
         tensors: dict[str, torch.Tensor] = {}
-        meta: dict[str, Any] = {"config": to_dict(self.config), "num_updates": self.num_updates}
+        meta: dict[str, Any] = {"config": to_dict(self.config), "num_updates": self.num_updates,
+                                "precision": self.precision.to_dict()}
         for name, module in self._modules().items():
             tensors.update({f"{name}.{k}": v.detach().cpu().contiguous()
                             for k, v in module.state_dict().items()})

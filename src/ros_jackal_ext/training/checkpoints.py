@@ -35,12 +35,13 @@ from ros_jackal_ext.atomic import TMP_PREFIX, fsync_path, is_temporary
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.files import read_regular_bytes
 from ros_jackal_ext.rl_algos import serialize
+from ros_jackal_ext.rl_algos.precision import Precision
 from ros_jackal_ext.rl_algos.replay import ReplayBuffer
 from ros_jackal_ext.rl_algos.td3 import TD3
 
 __all__ = ["CHECKPOINT_VERSION", "Checkpoint", "clean_temporaries", "latest_checkpoint",
            "load_checkpoint", "load_init_weights", "numpy_rng_state", "restore_numpy_rng",
-           "run_id_for_resume", "save_checkpoint"]
+           "run_id_for_resume", "saved_precision", "save_checkpoint"]
 
 log = logging.getLogger(__name__)
 
@@ -187,6 +188,34 @@ def load_checkpoint(path: str | Path, td3: TD3) -> Checkpoint:
         serialize.mismatch(str(folder), "replay", f"capacity and obs shape {expected}",
                            (replay.capacity, replay.obs_shape))
     return Checkpoint(path=folder, replay=replay, state=meta["learner"])
+
+
+def saved_precision(logdir: str | Path) -> Precision | None:
+    """The learner precision of the run's latest checkpoint, or None without one.
+
+    A resumed ``td3.bf16: auto`` run keeps it rather than measuring again (which could pick the
+    other precision on a loaded machine, halfway through a run). Checkpoints from before the
+    choice was recorded give their config's fixed ``bf16``.
+
+    Raises:
+        ConfigError: the record is malformed (naming state.json and the field).
+    """
+    path = latest_checkpoint(logdir)
+    if path is None:
+        return None
+    td3_meta = _read_meta(path).get("td3", {})
+    try:
+        if "precision" in td3_meta:
+            return Precision.from_dict(td3_meta["precision"])
+        bf16 = td3_meta["config"]["bf16"]
+    except (KeyError, TypeError, ValueError) as err:
+        msg = f"expected a precision record (bf16, setting, reason, device, rates), got {err!r}"
+        raise ConfigError(msg, where=path / "state.json", field="td3.precision") from err
+    if not isinstance(bf16, bool):
+        msg = f"expected true or false, got {bf16!r}"
+        raise ConfigError(msg, where=path / "state.json", field="td3.config.bf16")
+    return Precision(bf16=bf16, setting=str(bf16).lower(), reason="an earlier checkpoint's",
+                     device="unknown", native_bf16=False)
 
 
 def load_init_weights(path: str | Path, td3: TD3) -> str:

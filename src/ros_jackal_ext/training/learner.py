@@ -85,7 +85,9 @@ class Learner:
         low, high, self.time_step = _check_env(config)
         self.action_bounds = (low, high)
         td3_cfg = config.td3
-        self.td3 = TD3(td3_cfg)
+        saved = ckpt.saved_precision(self.logdir) if resume and td3_cfg.bf16 == "auto" else None
+        self.td3 = TD3(td3_cfg, saved.resumed("auto") if saved else None)
+        log.info(self.td3.precision.line())
         self.replay = ReplayBuffer(td3_cfg.buffer_size, (td3_cfg.stack_frame, td3_cfg.obs_dim),
                                    td3_cfg.action_dim, gamma=td3_cfg.gamma, n_step=td3_cfg.n_step)
         self.stats = EpisodeStats(config.training.stats_window, config.training.world_stats_window)
@@ -350,7 +352,8 @@ class Learner:
                     "collision": self.stats.mean("collision"),
                     "quarantined": self.ingestor.quarantined, "time": time.time(),
                     "wall_s": round(time.monotonic() - self._started, 1),
-                    "thresholds": self.thresholds}
+                    "thresholds": self.thresholds,
+                    "precision": self.td3.precision.to_dict()}
         atomic_write_text(progress_path(self.logdir), json.dumps(progress) + "\n")
 
 
