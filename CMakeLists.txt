@@ -1,17 +1,14 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(ros_jackal_ext)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+find_package(catkin REQUIRED)
 
 catkin_python_setup()
 
-# Gazebo's model-state interface, field for field, so clients that check md5sums interoperate.
-# Debian does not package gazebo_msgs; the ROS backend prefers the real one when it is installed.
-add_message_files(DIRECTORY msg FILES ModelState.msg ModelStates.msg)
-add_service_files(DIRECTORY srv FILES SetModelState.srv GetModelState.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
-
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)
+# No messages of its own: Gazebo's model-state types come from gazebo_msgs at run time (an
+# exec_depend), the system's or catkin_msgs/gazebo_msgs, which setup.sh builds beside this
+# package where none is installed. Python only, so nothing is exported to CMake.
+catkin_package()
 
 # Nodes run under the interpreter the workspace was configured with (PYTHON_EXECUTABLE: setup.sh
 # passes .venv/bin/python, where numba and torch live), never the first python3 on PATH. Devel

@@ -2,7 +2,8 @@
 # One-step set-up on a fresh Debian 12 machine, as root. Idempotent: a second run only checks.
 #   1. Debian's ROS 1 (Noetic line) packages and the system tools the tests use;
 #   2. .venv from /usr/bin/python3 --system-site-packages (so rospy is visible) with requirements.txt;
-#   3. a catkin workspace in catkin_ws/ whose src/ links to this repository, built with catkin_make.
+#   3. a catkin workspace in catkin_ws/ whose src/ links to this repository and to the message
+#      packages of catkin_msgs/ the system lacks (gazebo_msgs, move_base_msgs), built with catkin_make.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$repo"
@@ -14,6 +15,7 @@ apt_packages=(
   rospack-tools catkin ros-message-generation python3-genpy ros-geometry-msgs ros-std-msgs
   ros-sensor-msgs ros-nav-msgs libstd-msgs-dev libgeometry-msgs-dev python3-venv python3-dev build-essential rviz xvfb imagemagick
   slurm-wlm munge debootstrap procps psmisc rosbash python3-visualization-msgs
+  python3-actionlib python3-actionlib-msgs ros-actionlib-msgs libactionlib-msgs-dev
 )
 missing=()
 for p in "${apt_packages[@]}"; do
@@ -52,9 +54,32 @@ pkg=catkin_ws/src/ros_jackal_ext
 [ -L "$pkg" ] && rm "$pkg"
 mkdir -p "$pkg"
 for item in "$repo"/*; do
-  [ "$(basename "$item")" = catkin_ws ] || ln -sfn "$item" "$pkg/"
+  case "$(basename "$item")" in catkin_ws | catkin_msgs) ;; *) ln -sfn "$item" "$pkg/" ;; esac
 done
 find "$pkg" -maxdepth 1 -xtype l -delete   # entries removed from the repository
+
+without_workspace() {  # a colon-separated search path without the entries inside catkin_ws/
+  local IFS=: kept=() entry
+  for entry in $1; do [[ $entry == "$repo/catkin_ws"* ]] || kept+=("$entry"); done
+  echo "${kept[*]}"
+}
+installed_elsewhere() {  # a ROS package outside this workspace: rospack finds it or Python imports it
+  ROS_PACKAGE_PATH="$(without_workspace "${ROS_PACKAGE_PATH:-}")" rospack find "$1" >/dev/null 2>&1 ||
+    PYTHONPATH="$(without_workspace "${PYTHONPATH:-}")" /usr/bin/python3 -c "import $1.msg" 2>/dev/null
+}
+# Our message packages only where the system has none (same md5sums either way): two packages of
+# one name would make rospack warn and leave which one Python imports to the path order.
+for msgs in "$repo"/catkin_msgs/*/; do
+  name="$(basename "$msgs")"
+  if installed_elsewhere "$name"; then
+    echo "[setup] $name: using the installed package"
+    rm -f "catkin_ws/src/$name"
+    rm -rf "catkin_ws/devel/lib/python3/dist-packages/$name" "catkin_ws/devel/share/$name" \
+      "catkin_ws/devel/include/$name"   # what an earlier build of ours left
+  else
+    ln -sfn "${msgs%/}" "catkin_ws/src/$name"
+  fi
+done
 (cd catkin_ws && catkin_make -DPYTHON_EXECUTABLE="$repo/.venv/bin/python" -DCATKIN_ENABLE_TESTING=OFF \
    > build.log 2>&1) || { tail -40 catkin_ws/build.log; exit 1; }
 echo "[setup] done. ROS users: source catkin_ws/devel/setup.bash"

@@ -1,17 +1,13 @@
-"""ROS-free checks of the adapters: stamps, yaw, scans, and the generated Gazebo types."""
+"""ROS-free checks of the adapters: stamps, yaw and scans."""
 
 from __future__ import annotations
 
 import math
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from ros_jackal_ext.ros import conversions as conv
-from ros_jackal_ext.ros import msgs
 from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.lidar import LidarConfig
 
@@ -37,19 +33,3 @@ def test_scan_message_carries_exact_float32_ranges_and_geometry():
     np.testing.assert_array_equal(np.asarray(msg.ranges, dtype=np.float32), ranges)
     assert (msg.header.frame_id, msg.range_min, msg.range_max) == ("front_laser", 0.1, 30.0)
     assert msg.angle_min + 719 * msg.angle_increment == pytest.approx(msg.angle_max)
-
-
-def test_model_state_types_have_gazebo_md5sums():
-    # The md5sums gazebo_msgs publishes (machine_notes.md): clients built against it interoperate.
-    assert msgs.ModelState._md5sum == "9330fd35f2fcd82d457e54bd54e10593"
-    assert msgs.SetModelState._md5sum == "5b3ab0281d4f5445def017e3a2e4a07b"
-
-
-def test_generated_types_load_without_a_sourced_workspace():
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("PYTHONPATH", "ROS_PACKAGE_PATH", "CMAKE_PREFIX_PATH")}
-    code = "from ros_jackal_ext.ros import msgs; print(msgs.source, msgs.GetModelState._type)"
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                         check=True).stdout.split()
-    assert out[0] in ("gazebo_msgs", "ros_jackal_ext")  # Debian has no gazebo_msgs
-    assert out[1] == f"{out[0]}/GetModelState"

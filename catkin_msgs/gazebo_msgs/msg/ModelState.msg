@@ -1,5 +1,7 @@
-# Identical to gazebo_msgs/ModelState (same md5sum), so Gazebo clients interoperate.
-string model_name
-geometry_msgs/Pose pose
-geometry_msgs/Twist twist
-string reference_frame
+# gazebo_msgs/ModelState, field for field (md5sum 9330fd35f2fcd82d457e54bd54e10593).
+# Set Gazebo Model pose and twist
+string model_name           # model to set state (pose and twist)
+geometry_msgs/Pose pose     # desired pose in reference frame
+geometry_msgs/Twist twist   # desired twist in reference frame
+string reference_frame      # set pose/twist relative to the frame of this entity (Body/Model)
+                            # leave empty or "world" or "map" defaults to world-frame

@@ -1,56 +1,55 @@
-"""Gazebo's model-state message and services: ``gazebo_msgs`` when installed, else ours.
+"""Gazebo's model-state message and services, from ``gazebo_msgs``: the system's, else ours.
 
-Debian packages no gazebo_msgs, so this package generates ``ros_jackal_ext/ModelState``,
-``ModelStates`` (the ``/gazebo/model_states`` topic), ``SetModelState`` and ``GetModelState``
-from field-for-field copies (same md5sums, so a client built against either talks to a server
-built against the other). The generated Python lives in
-the catkin devel space; when the workspace is not sourced (``.venv/bin/ros_jackal_ext``), the
-devel space of ``catkin_ws/`` next to the package is added to this package's search path.
+Debian packages no gazebo_msgs, so ``setup.sh`` builds ``catkin_msgs/gazebo_msgs`` (the subset
+the sim node serves, field for field upstream's, same md5sums) and ``catkin_msgs/move_base_msgs``
+into ``catkin_ws/devel``, where a third-party client finds them after sourcing the workspace.
+When it is not sourced (``.venv/bin/ros_jackal_ext``, nodes started without ``setup.bash``),
+the devel space's Python directory is appended to ``sys.path``: last, so an installed
+gazebo_msgs still wins, and ``move_base_msgs`` becomes importable the same way.
 """
 
 from __future__ import annotations
 
 import importlib
+import sys
+from pathlib import Path
 from types import ModuleType
 
 from ros_jackal_ext.errors import RosJackalExtError
 
 __all__ = ["GetModelState", "GetModelStateRequest", "ModelState", "ModelStates", "SetModelState",
-           "SetModelStateRequest", "source"]
+           "SetModelStateRequest", "devel_python_dir", "import_message_modules"]
 
 
-def _devel_package_dir() -> str:
+def devel_python_dir() -> Path:
+    """The Python directory of the catkin devel space next to the package."""
     from ros_jackal_ext.paths import package_root
 
-    return str(package_root() / "catkin_ws/devel/lib/python3/dist-packages/ros_jackal_ext")
+    return package_root() / "catkin_ws/devel/lib/python3/dist-packages"
 
 
-def _load() -> tuple[ModuleType, ModuleType, str]:
+def import_message_modules(*names: str) -> list[ModuleType]:
+    """Import ``names`` (e.g. ``gazebo_msgs.srv``), falling back on the devel space.
+
+    Raises:
+        RosJackalExtError: a module is neither installed nor in the built workspace.
+    """
     try:
-        return (importlib.import_module("gazebo_msgs.msg"),
-                importlib.import_module("gazebo_msgs.srv"), "gazebo_msgs")
+        return [importlib.import_module(name) for name in names]
     except ImportError:
-        pass
-    import ros_jackal_ext
-
+        devel = str(devel_python_dir())
+        if devel not in sys.path:
+            sys.path.append(devel)
     try:
-        return (importlib.import_module("ros_jackal_ext.msg"),
-                importlib.import_module("ros_jackal_ext.srv"), "ros_jackal_ext")
-    except ImportError:
-        devel = _devel_package_dir()
-        if devel not in ros_jackal_ext.__path__:
-            ros_jackal_ext.__path__.append(devel)
-    try:
-        return (importlib.import_module("ros_jackal_ext.msg"),
-                importlib.import_module("ros_jackal_ext.srv"), "ros_jackal_ext")
+        return [importlib.import_module(name) for name in names]
     except ImportError as err:
-        msg = (f"expected gazebo_msgs or the generated ros_jackal_ext.msg/srv (in {devel}), "
-               "got neither; run ./setup.sh (catkin_make) or source catkin_ws/devel/setup.bash")
-        raise RosJackalExtError(msg, where="ros_jackal_ext.ros.msgs", field="ModelState") from err
+        msg = (f"expected {', '.join(names)} installed or generated in {devel}, got "
+               f"{err}; run ./setup.sh (catkin_make) or source catkin_ws/devel/setup.bash")
+        raise RosJackalExtError(msg, where="ros_jackal_ext.ros.msgs", field=err.name) \
+            from err
 
 
-_msg, _srv, source = _load()
-"""Which package the types came from: ``"gazebo_msgs"`` or ``"ros_jackal_ext"``."""
+_msg, _srv = import_message_modules("gazebo_msgs.msg", "gazebo_msgs.srv")
 
 ModelState = _msg.ModelState
 ModelStates = _msg.ModelStates
