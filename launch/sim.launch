@@ -3,6 +3,7 @@
      jackal_world.launch (+ jackal_helper's collision publisher) would be:
        roslaunch ros_jackal_ext sim.launch world:=world_3
        roslaunch ros_jackal_ext sim.launch world_name:=/path/to/some.world rviz:=true
+       roslaunch ros_jackal_ext sim.launch real_time_factor:=10   (ten times faster than real time)
        roslaunch ros_jackal_ext sim.launch realtime:=false    (lock-step, for the env) -->
 <launch>
   <arg name="world" default="world_0" doc="a name in worlds/ (world_3, barn/world_0) or a .world path"/>
@@ -11,6 +12,7 @@
   <arg name="rviz" default="$(arg gui)" doc="open RViz with launch/jackal.rviz"/>
   <arg name="headless" default="true" doc="accepted for jackal_gazebo compatibility; no effect"/>
   <arg name="realtime" default="true" doc="1x wall speed; false = lock-step (one period per unpause)"/>
+  <arg name="real_time_factor" default="1" doc="real-time mode: sim seconds per wall second, in (0, 1000]"/>
   <arg name="lockstep_period" default="0.2" doc="sim seconds per unpause in lock-step (the env's time_step)"/>
   <arg name="use_sim_time" default="true"/>
   <arg name="x" default="0"/>
@@ -24,6 +26,7 @@
   <node pkg="ros_jackal_ext" type="sim_node" name="sim_node" output="screen" required="true">
     <param name="world" value="$(eval arg('world_name') if arg('world_name') else arg('world'))"/>
     <param name="realtime" value="$(arg realtime)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="lockstep_period" value="$(arg lockstep_period)"/>
     <param name="spawn_x" value="$(arg x)"/>
     <param name="spawn_y" value="$(arg y)"/>

@@ -39,12 +39,13 @@ def test_policy_node_reaches_a_goal_and_stops(nodes):
     goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
     goal = PoseStamped()
     goal.header.frame_id = "odom"
-    goal.pose = conv.pose_msg(Pose2D(-1.5, 4.2, 0.0))  # behind-left of the start, in the open
+    # behind-left of the start, in the open: the world's (-1.5, 4.2), odom starting at the spawn
+    goal.pose = conv.pose_msg(Pose2D(-1.5, 1.2, 0.0))
     goal_pub.publish(goal)
     assert wait_until(lambda: "reached" in statuses, 60.0), statuses
     assert statuses[:3] == ["idle", "navigating", "reached"]
     assert markers
-    assert markers[-1].pose.position.x == pytest.approx(-1.5)
+    assert markers[-1].pose.position.y == pytest.approx(1.2)
     get = rospy.ServiceProxy("/gazebo/get_model_state", msgs.GetModelState)
     # The node stopped the robot: it comes to rest (accel limits) within the success radius.
     assert wait_until(lambda: get("jackal", "").twist.linear.x == 0.0, 10.0)

@@ -139,7 +139,9 @@ def test_lockstep_period_without_a_fresh_command_times_it_out(backend):
     sim.step(1.0, 0.0, 0.2)
     sim.step(1.0, 0.0, 0.05)
     expected = sim.step(0.0, 0.0, 0.15)
-    pose = conv.pose2d_from_msg(odoms[0].pose.pose)
+    # the period's end (the node paused itself): the true pose, odom starting elsewhere
+    get_state = rospy.ServiceProxy("/gazebo/get_model_state", msgs.GetModelState)
+    pose = conv.pose2d_from_msg(get_state("jackal", "world").pose)
     # The 0.05 s window is cmd_time + 0.25 - now on the node's clock: exact up to rounding.
     assert pose[:2] == pytest.approx(expected.pose[:2], abs=1e-9)
     assert odoms[0].twist.twist.linear.x == sim.simulator.velocity[0] == pytest.approx(0.0)

@@ -56,7 +56,8 @@ def test_transitions_match_in_process_with_every_imperfection_on(backend):
             assert ros_t.pose.yaw == pytest.approx(sim_t.pose.yaw, abs=1e-12)
             assert ros_t.odometry is not None
             assert sim_t.odometry is not None
-            assert ros_t.odometry[:2] == sim_t.odometry[:2]
+            # The belief crosses odom (shifted to the spawn and back): the last bits of x, y.
+            assert ros_t.odometry[:2] == pytest.approx(sim_t.odometry[:2], abs=1e-12)
             assert ros_t.odometry.yaw == pytest.approx(sim_t.odometry.yaw, abs=1e-12)
             assert (ros_t.collided, ros_t.collision_count) == (sim_t.collided,
                                                                sim_t.collision_count)

@@ -78,10 +78,11 @@ def test_scan_is_truthful_and_50_hz_in_sim_time(node):
     assert (scan.range_min, scan.range_max) == pytest.approx((0.1, 30.0))
     stamps = np.array([conv.stamp_ns(s.header.stamp) for s in scans])
     assert set(np.diff(stamps)) == {20_000_000}  # every tick, 0.02 s apart on /clock
-    # The ranges are the simulator's at the published pose.
+    # The ranges are the simulator's at the true pose (odom starts at the spawn, not the world's
+    # origin: test_sim_node_odom.py).
     odom = collect("/odometry/filtered", Odometry, 1)[0]
     sim = Simulator.from_file("world_3")
-    sim.set_pose(conv.pose2d_from_msg(odom.pose.pose))
+    sim.set_pose(model_pose()[0])
     assert odom.twist.twist.linear.x == 0.0
     np.testing.assert_allclose(collect("/front/scan", LaserScan, 1)[0].ranges, sim.scan(),
                                atol=1e-5)
@@ -108,11 +109,11 @@ def test_tf_tree(node):
     laser = buffer.lookup_transform("base_link", "front_laser", rospy.Time(0)).transform
     assert (laser.translation.x, laser.translation.y) == pytest.approx((0.12, 0.0))
     pose, _, _ = model_pose()
-    odom = buffer.lookup_transform("odom", "front_laser", rospy.Time(0)).transform
-    assert odom.translation.x == pytest.approx(pose.x + 0.12 * math.cos(pose.yaw), abs=1e-6)
-    assert odom.translation.y == pytest.approx(pose.y + 0.12 * math.sin(pose.yaw), abs=1e-6)
+    world = buffer.lookup_transform("world", "front_laser", rospy.Time(0)).transform
+    assert world.translation.x == pytest.approx(pose.x + 0.12 * math.cos(pose.yaw), abs=1e-6)
+    assert world.translation.y == pytest.approx(pose.y + 0.12 * math.sin(pose.yaw), abs=1e-6)
     frames = buffer.all_frames_as_string()
-    assert all(f"Frame {name}" in frames for name in ("base_link", "front_laser"))
+    assert all(f"Frame {name}" in frames for name in ("base_link", "front_laser", "world"))
     del listener
 
 

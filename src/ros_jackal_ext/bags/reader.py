@@ -12,6 +12,13 @@ With moving obstacles (issue 15) the bag also holds ``/gazebo/model_states`` (th
 tracks: every model but the robot, at each message) and ``/collision_dynamic`` (whether the
 latest contact was with a moving obstacle; each sample takes the latest value at or before it).
 
+Frames: the odometry, the goal and the plan are in ``odom``, which on a Jackal in Gazebo (and our
+sim node) starts where the robot started, not at the world's origin (docs/deploy.md, "Frames").
+When ``/gazebo/model_states`` lists the robot, its world pose nearest in time to the first sample
+places ``odom`` in the world (a shift: odom's axes are the world's), so the run, its goal and the
+obstacles' tracks share one frame; our evaluation recorder writes odom on the world, a zero shift.
+Without that topic the run stays in ``odom``.
+
 The result is plain arrays (:class:`BagRun`): what a run *is* (samples), not what it scored.
 Measuring it is the evaluation's job (``evaluation.score.measure``), the same code a live run
 goes through, so this package needs nothing above ``sim/``.
@@ -40,13 +47,14 @@ class BagRun(NamedTuple):
     times: np.ndarray
     """Seconds since the first sample (float64)."""
     poses: np.ndarray
-    """(x, y, yaw) of each odometry sample, odom frame (m, rad)."""
+    """(x, y, yaw) of each odometry sample, world frame when the bag places odom (module
+    docstring), else odom (m, rad)."""
     collided: np.ndarray
     """A ``true`` /collision arrived since the previous sample (bool)."""
     goal: tuple[float, float]
-    """The goal (x, y), odom frame (m)."""
+    """The goal (x, y), in the frame of ``poses`` (m)."""
     plan: np.ndarray
-    """The last plan published, (M, 2) in the odom frame; empty without a planner."""
+    """The last plan published, (M, 2) in the frame of ``poses``; empty without a planner."""
     dynamic: np.ndarray | None = None
     """Per sample: the latest contact was with a moving obstacle (bool); None: the bag has no
     /gazebo/model_states (a run without moving obstacles)."""
@@ -72,6 +80,7 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     plan = np.zeros((0, 2))
     kinds: list[tuple[int, bool]] = []
     tracks: dict[str, list[tuple[float, float]]] | None = None
+    robot: list[tuple[int, float, float]] = []  # the robot's world (x, y) in model_states
     wanted = {ros_names.GOAL, ros_names.ODOM, ros_names.COLLISION, ros_names.PLAN,
               ros_names.MODEL_STATES, ros_names.COLLISION_DYNAMIC}
     try:
@@ -90,7 +99,9 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
                 elif conn.topic == ros_names.MODEL_STATES:
                     tracks = {} if tracks is None else tracks
                     for name, pose in zip(msg.name, msg.pose, strict=True):
-                        if name != ROBOT_MODEL:
+                        if name == ROBOT_MODEL:
+                            robot.append((t, pose.position.x, pose.position.y))
+                        else:
                             tracks.setdefault(name, []).append((pose.position.x,
                                                                 pose.position.y))
                 elif conn.topic == ros_names.COLLISION_DYNAMIC:
@@ -116,9 +127,25 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     collided = _collided(stamps, np.array(hits, dtype=np.int64))
     times = (stamps - stamps[0]) * 1e-9
     dynamic = None if tracks is None else _latest(stamps, kinds)
-    return BagRun(times, samples[:, 1:4], collided, (float(goal[0]), float(goal[1])), plan,
-                  dynamic, None if tracks is None else
+    poses = samples[:, 1:4]
+    shift = _odom_origin(int(stamps[0]), poses[0], robot)
+    poses[:, :2] += shift
+    return BagRun(times, poses, collided, (float(goal[0] + shift[0]), float(goal[1] + shift[1])),
+                  plan + shift, dynamic, None if tracks is None else
                   {name: np.array(xy, dtype=np.float64) for name, xy in tracks.items()})
+
+
+def _odom_origin(stamp: int, first: np.ndarray, robot: list[tuple[int, float, float]]
+                 ) -> np.ndarray:
+    """Where odom's origin lies in the world; zero without the robot in model_states.
+
+    The robot's model_states position nearest in time to the first sample, less that sample's
+    odometry (odom's axes are the world's, so a shift is all there is).
+    """
+    if not robot:
+        return np.zeros(2)
+    _, x, y = min(robot, key=lambda r: abs(r[0] - stamp))
+    return np.array([x - first[0], y - first[1]])
 
 
 def _latest(stamps: np.ndarray, values: list[tuple[int, bool]]) -> np.ndarray:

@@ -1,7 +1,10 @@
 """Simulator values <-> ROS messages: the thin adapter between ``sim/`` and the nodes.
 
 Frames and units follow REP 103/105 and the Jackal's Gazebo model: ``odom`` -> ``base_link``
-(odometry and TF), ``base_link`` -> ``front_laser`` (static), metres, radians, seconds. Stamps are
+(odometry and TF), ``base_link`` -> ``front_laser`` (static), metres, radians, seconds. ``odom``
+is not the world: it lies where a simulated Jackal's EKF puts it (:class:`OdomFrame`), and the
+sim node hangs Gazebo's ``world`` (obstacles, ground truth) below it as ``odom`` -> ``world``,
+a leaf, so that a localisation's ``map`` -> ``odom`` gives no frame two parents. Stamps are
 whole nanoseconds (``round(t * 1e9)``; ``rospy.Time.from_sec`` truncates, so 0.4 s would read
 0.399999999 s). Scans are received as ``rospy.numpy_msg`` (720 ranges as one float32 buffer) but
 published as plain lists: numpy_msg's serializer calls ``ndarray.tostring``, gone in numpy 2.
@@ -10,6 +13,7 @@ published as plain lists: numpy_msg's serializer calls ``ndarray.tostring``, gon
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import rospy
@@ -20,15 +24,63 @@ from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import Marker, MarkerArray
 
 from ros_jackal_ext import ros_names
+from ros_jackal_ext.errors import RosJackalExtError
 from ros_jackal_ext.sim.geometry import Box, Pose2D, World
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
+from ros_jackal_ext.sim.sdf import MAX_EXTENT_M
 
-__all__ = ["NumpyLaserScan", "footprint", "laser_transform", "odom_transform", "odometry_message",
-           "pose2d_from_msg", "pose_msg", "quaternion_from_yaw", "scan_message", "stamp",
-           "stamp_ns", "twist_command", "twist_msg", "world_markers", "yaw_from_quaternion"]
+__all__ = ["UNIT_TOLERANCE", "WORLD_FRAME", "NumpyLaserScan", "OdomFrame", "footprint",
+           "laser_transform", "odom_transform", "odometry_message", "pose2d_from_msg",
+           "pose_msg", "quaternion_from_yaw", "requested_pose", "scan_message", "stamp",
+           "stamp_ns", "twist_command", "twist_is_finite", "twist_msg", "world_markers",
+           "world_transform", "yaw_from_quaternion"]
 
 NumpyLaserScan = numpy_msg(LaserScan)
+WORLD_FRAME = "world"
+"""Gazebo's inertial frame: /gazebo/get_model_state, /gazebo/model_states, the obstacles."""
+UNIT_TOLERANCE = 1e-2
+"""Largest accepted | |q| - 1 | of a requested orientation: hand-typed 0.707s pass, (0, 0, 1, 1)
+does not. An accepted one is normalised before its yaw is read."""
+
+
+@dataclass
+class OdomFrame:
+    """Where ``odom`` lies in the world, as on a Jackal in Gazebo (docs/deploy.md, "Frames").
+
+    jackal_control's EKF (robot_localization.yaml) integrates the wheel velocities from zero and
+    takes roll, pitch and yaw from the IMU, which Gazebo's hector plugin measures against the
+    world. So ``odom`` is the world shifted, never turned: its origin is where the robot started
+    (:meth:`start`), and a teleport, which the wheels do not feel, leaves the odometry's position
+    where it was while its heading jumps with the IMU (:meth:`teleport`). The BARN Challenge
+    relies on both: it spawns at (0, 0, 0), teleports to (-2.25, 3, 1.57) and sends the goal
+    (0, 10) in ``odom``, the world point (-2.25, 13).
+    """
+
+    origin_x: float = 0.0
+    origin_y: float = 0.0
+
+    @classmethod
+    def seen_at(cls, world: Pose2D, odom: Pose2D) -> OdomFrame:
+        """The frame in which a robot at ``world`` reads ``odom`` (a client's teleport)."""
+        return cls(world.x - odom.x, world.y - odom.y)
+
+    def start(self, pose: Pose2D) -> None:
+        """The odometry starts at ``pose`` (world): odom's origin is there, axes the world's."""
+        self.origin_x, self.origin_y = pose.x, pose.y
+
+    def teleport(self, before: Pose2D, after: Pose2D) -> None:
+        """The robot's world odometry jumped from ``before`` to ``after``, its odom one not."""
+        self.origin_x += after.x - before.x
+        self.origin_y += after.y - before.y
+
+    def to_odom(self, pose: Pose2D) -> Pose2D:
+        """A world pose (the robot's odometry) in ``odom``."""
+        return Pose2D(pose.x - self.origin_x, pose.y - self.origin_y, pose.yaw)
+
+    def to_world(self, pose: Pose2D) -> Pose2D:
+        """A pose in ``odom`` in the world (up to rounding, the inverse of :meth:`to_odom`)."""
+        return Pose2D(pose.x + self.origin_x, pose.y + self.origin_y, pose.yaw)
 
 
 def stamp(t: float) -> rospy.Time:
@@ -78,6 +130,37 @@ def twist_command(msg: Twist) -> tuple[float, float]:
     return float(msg.linear.x), float(msg.angular.z)
 
 
+def twist_is_finite(msg: Twist) -> bool:
+    """Every component of the Twist is finite (a NaN anywhere is a broken sender)."""
+    return all(math.isfinite(getattr(vec, axis)) for vec in (msg.linear, msg.angular)
+               for axis in "xyz")
+
+
+def requested_pose(pose: Pose, where: str) -> Pose2D:
+    """A pose a client asks for (``/gazebo/set_model_state``) as a Pose2D, once it is one.
+
+    Raises:
+        RosJackalExtError: naming the field: a coordinate that is not finite or lies beyond
+            the +-MAX_EXTENT_M that world files may use, or an orientation that is no rotation
+            (non-finite, zero, or off unit length by more than UNIT_TOLERANCE).
+    """
+    for axis in "xyz":
+        value = float(getattr(pose.position, axis))
+        if not (math.isfinite(value) and abs(value) <= MAX_EXTENT_M):
+            msg = f"expected a finite coordinate within +-{MAX_EXTENT_M:g} m, got {value!r}"
+            raise RosJackalExtError(msg, where=where, field=f"pose.position.{axis}")
+    q = pose.orientation
+    parts = [float(q.x), float(q.y), float(q.z), float(q.w)]
+    norm = math.sqrt(sum(v * v for v in parts))
+    if not (math.isfinite(norm) and abs(norm - 1.0) <= UNIT_TOLERANCE):
+        msg = (f"expected a unit quaternion (|q| within {UNIT_TOLERANCE:g} of 1), got "
+               f"({', '.join(f'{v:g}' for v in parts)})")
+        raise RosJackalExtError(msg, where=where, field="pose.orientation")
+    if abs(norm - 1.0) > 1e-12:  # a unit quaternion keeps its bits: episodes stay the same
+        q = Quaternion(*(v / norm for v in parts))
+    return Pose2D(float(pose.position.x), float(pose.position.y), yaw_from_quaternion(q))
+
+
 def scan_message(ranges: np.ndarray, lidar: LidarConfig, t: float, scan_time: float) -> LaserScan:
     """A LaserScan with the sensor's true geometry; ``scan_time`` is the publishing period (s)."""
     msg = LaserScan()
@@ -103,30 +186,36 @@ def odometry_message(pose: Pose2D, velocity: tuple[float, float], t: float) -> O
     return msg
 
 
-def odom_transform(pose: Pose2D, t: float) -> TransformStamped:
-    """The odom -> base_link TF at simulated time ``t``."""
+def _planar_transform(parent: str, child: str, pose: Pose2D, t: float) -> TransformStamped:
+    """The TF parent -> child: ``child``'s planar pose in ``parent`` at simulated time ``t``."""
     msg = TransformStamped()
     msg.header.stamp = stamp(t)
-    msg.header.frame_id = ros_names.ODOM_FRAME
-    msg.child_frame_id = ros_names.BASE_FRAME
+    msg.header.frame_id = parent
+    msg.child_frame_id = child
     msg.transform.translation.x, msg.transform.translation.y = pose.x, pose.y
     msg.transform.rotation = quaternion_from_yaw(pose.yaw)
     return msg
 
 
+def odom_transform(pose: Pose2D, t: float) -> TransformStamped:
+    """The odom -> base_link TF at simulated time ``t``."""
+    return _planar_transform(ros_names.ODOM_FRAME, ros_names.BASE_FRAME, pose, t)
+
+
+def world_transform(frame: OdomFrame, t: float) -> TransformStamped:
+    """The odom -> world TF: where Gazebo's world lies in ``frame`` (see the module docstring)."""
+    return _planar_transform(ros_names.ODOM_FRAME, WORLD_FRAME,
+                             Pose2D(-frame.origin_x, -frame.origin_y, 0.0), t)
+
+
 def laser_transform(lidar: LidarConfig, t: float) -> TransformStamped:
     """The static base_link -> front_laser mount."""
-    msg = TransformStamped()
-    msg.header.stamp = stamp(t)
-    msg.header.frame_id = ros_names.BASE_FRAME
-    msg.child_frame_id = lidar.frame_id
-    msg.transform.translation.x, msg.transform.translation.y = lidar.mount_x, lidar.mount_y
-    msg.transform.rotation.w = 1.0
-    return msg
+    return _planar_transform(ros_names.BASE_FRAME, lidar.frame_id,
+                             Pose2D(lidar.mount_x, lidar.mount_y, 0.0), t)
 
 
 def world_markers(world: World, t: float) -> MarkerArray:
-    """The obstacles as RViz markers in the odom (= world) frame; the first clears old ones."""
+    """The obstacles as RViz markers in the world frame; the first clears old ones."""
     out = MarkerArray()
     clear = Marker()
     clear.action = Marker.DELETEALL
@@ -134,7 +223,7 @@ def world_markers(world: World, t: float) -> MarkerArray:
     for index, shape in enumerate(world.shapes):
         marker = Marker()
         marker.header.stamp = stamp(t)
-        marker.header.frame_id = ros_names.ODOM_FRAME
+        marker.header.frame_id = WORLD_FRAME
         marker.ns, marker.id, marker.action = "obstacles", index, Marker.ADD
         if isinstance(shape, Box):
             marker.type = Marker.CUBE

@@ -19,7 +19,6 @@ from typing import Any
 from geometry_msgs.msg import Point
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ros_jackal_ext import ros_names
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import msgs
 from ros_jackal_ext.sim.dynamic import DynamicObstacle, ObstacleState
@@ -84,7 +83,7 @@ def dynamic_markers(obstacles: Sequence[ObstacleState], heights: Mapping[str, fl
         height = heights.get(ob.name, 1.0)
         body = Marker()
         body.header.stamp = conv.stamp(t)
-        body.header.frame_id = ros_names.ODOM_FRAME
+        body.header.frame_id = conv.WORLD_FRAME
         body.ns, body.id, body.action = "dynamic_obstacles", 2 * index, Marker.ADD
         body.pose = conv.pose_msg(Pose2D(ob.x, ob.y, ob.yaw))
         body.pose.position.z = 0.5 * height

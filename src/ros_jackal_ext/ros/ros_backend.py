@@ -11,10 +11,18 @@ the sim node publishes on a teleport (Gazebo publishes none while paused: not su
 Every service call has the same ``timeout_s`` deadline (rospy's calls have none), so a hung or
 dead node raises SimulatorError naming the service instead of blocking ``env.step`` for good.
 
-Ground truth: the pose comes from ``/odometry/filtered``, which our sim node fills with the true
-pose; with ``pose_source="model_state"`` it comes from ``/gazebo/get_model_state`` (use that on
-Gazebo, whose odometry is an EKF estimate). The yaw crosses a quaternion, so it may differ from the
-in-process yaw in the last bits; x, y, the scan and the contacts are bit-identical.
+Ground truth: the robot's entry in ``/gazebo/model_states`` (world frame), which our sim node
+publishes with every state (in lock-step, the period's) and gazebo_ros while physics runs; with
+``pose_source="model_state"`` it comes from ``/gazebo/get_model_state`` (one call per step), with
+``"odometry"`` from ``/odometry/filtered`` carried into the world (below). The yaw crosses a
+quaternion, so it may differ from the in-process yaw in the last bits; x, y, the scan and the
+contacts are bit-identical.
+
+Odometry: ``odom`` is not the world (docs/deploy.md, "Frames": it starts where the robot
+started and a teleport does not move the odometry's position, as on a Jackal in Gazebo). Each
+reset reads the frame off its teleport (:meth:`OdomFrame.seen_at`: the robot is at ``start``
+and reads the reset's odometry), and a drifting odometry (imperfections) is carried into the
+world with it, where the env expects its belief; that costs the last bits of x and y.
 
 Collisions: ``collided`` is any true ``/collision`` since the step began; ``collision_count`` is
 the sim node's ``/collision_count`` (contact events, as in-process), or, where no one publishes it
@@ -71,9 +79,10 @@ class RosOptions:
     node: str = spec("/sim_node", doc="name of the sim node (its ~params and ~load_world)")
     lockstep_period: float = spec(0.2, doc="~lockstep_period of a launched node (s): the env's "
                                   "time_step", low=0.0, low_open=True)
-    pose_source: Literal["odometry", "model_state"] = spec(
-        "odometry", doc="ground truth from /odometry/filtered or /gazebo/get_model_state",
-        choices=("odometry", "model_state"))
+    pose_source: Literal["model_states", "model_state", "odometry"] = spec(
+        "model_states", doc="ground truth from the /gazebo/model_states topic, the "
+        "/gazebo/get_model_state service, or /odometry/filtered carried into the world frame "
+        "from the reset's teleport", choices=("model_states", "model_state", "odometry"))
     model_name: str = spec("jackal", doc="Gazebo model name of the robot")
     timeout_s: float = spec(5.0, doc="longest wall wait for a step's state or a service (s)",
                             low=0.0, low_open=True)
@@ -144,6 +153,8 @@ class RosBackend:
         self._self_pausing = False
         self._drift = False  # this episode's odometry drifts (its imperfections)
         self._jitter = 0.0  # this episode's relative period jitter
+        self._odom_frame = conv.OdomFrame()  # where odom lies in the world, since the reset
+        self._needs_models = False  # wait for /gazebo/model_states with every state
 
     # -- connection -------------------------------------------------------------------------
     def _connect(self, world: Path) -> None:
@@ -176,7 +187,8 @@ class RosBackend:
                ("/collision_count", UInt32, "count")]
         self._subs = [rospy.Subscriber(topic, kind, latest.callback(key), queue_size=50,
                                        tcp_nodelay=True) for topic, kind, key in sub]
-        # Moving obstacles (issue 15): their states and the contact kind, from our sim node.
+        # The ground truth (pose_source) and the moving obstacles' states (issue 15), then the
+        # contact kind, from our sim node.
         self._dyn_subs = [rospy.Subscriber(topic, kind, latest.callback(key), queue_size=50,
                                            tcp_nodelay=True)
                           for topic, kind, key in ((ros_names.MODEL_STATES, msgs.ModelStates,
@@ -192,6 +204,7 @@ class RosBackend:
         topics = self._master("get_published_topics", rospy.get_published_topics)
         self._has_count = any(t == "/collision_count" for t, _ in topics)
         self._has_dynamic = any(t == ros_names.COLLISION_DYNAMIC for t, _ in topics)
+        self._needs_models = self._has_dynamic or opts.pose_source == "model_states"
         self._self_pausing = self._master(f"{node}/realtime", rospy.get_param,
                                           f"{node}/realtime", True) is False
         self._node_period = self._master(f"{node}/lockstep_period", rospy.get_param,
@@ -214,7 +227,8 @@ class RosBackend:
     def _wait_for_subscribers(self) -> None:
         """Both directions must be connected before the first teleport/step publishes."""
         subs = self._subs if self._has_count else self._subs[:2]  # Gazebo: /collision on contact
-        subs = subs + (self._dyn_subs if self._has_dynamic else [])
+        subs = subs + (self._dyn_subs[:1] if self._needs_models else []) + (
+            self._dyn_subs[1:] if self._has_dynamic else [])
 
         def ready() -> bool:
             return (self._cmd_pub.get_num_connections() > 0
@@ -263,6 +277,7 @@ class RosBackend:
             msg = f"set_model_state: expected success, got '{answer.status_message}'"
             raise self._error(msg)
         scan, odom = self._wait_state(mark, None, "a teleport's state")
+        self._odom_frame = conv.OdomFrame.seen_at(start, conv.pose2d_from_msg(odom.pose.pose))
         self._reset_ns = self._stamp_ns = conv.stamp_ns(scan.header.stamp)
         self._prev_collided, self._edge_count = False, 0
         self._prev_count, self._dyn_count = 0, 0
@@ -337,7 +352,9 @@ class RosBackend:
                 return False
             if self._has_count and not (new["collision"] and new["count"]):  # our sim node
                 return False
-            if self._has_dynamic and not (new["models"] and new["dynamic"]):
+            if self._needs_models and not new["models"]:
+                return False
+            if self._has_dynamic and not new["dynamic"]:
                 return False
             if target_ns is None:
                 return True
@@ -423,21 +440,33 @@ class RosBackend:
             raise SimulatorError(msg, where="ros backend", field="load_world")
 
     def _truth(self, odom: Any) -> Pose2D:
-        """The ground truth (with drifting odometry, from /gazebo/get_model_state).
+        """The ground truth from ``pose_source`` (see the module docstring).
 
-        With imperfections that drift the odometry, /odometry/filtered is the robot's belief.
+        With imperfections that drift the odometry, /odometry/filtered is the robot's belief, so
+        the "odometry" source then asks /gazebo/get_model_state.
         """
-        if self._drift:
+        source = self.options.pose_source
+        if source == "model_states":
+            return self._model_states_pose()
+        if source == "model_state" or self._drift:
             return self._model_state_pose()
-        return self._pose(odom)
+        return self._odom_frame.to_world(conv.pose2d_from_msg(odom.pose.pose))
 
     def _odometry(self, odom: Any) -> Pose2D | None:
-        return conv.pose2d_from_msg(odom.pose.pose) if self._drift else None
+        """The drifting odometry in the world frame, as the in-process backend gives it."""
+        if not self._drift:
+            return None
+        return self._odom_frame.to_world(conv.pose2d_from_msg(odom.pose.pose))
 
-    def _pose(self, odom: Any) -> Pose2D:
-        if self.options.pose_source == "odometry":
-            return conv.pose2d_from_msg(odom.pose.pose)
-        return self._model_state_pose()
+    def _model_states_pose(self) -> Pose2D:
+        with self._latest.cv:
+            models = self._latest.models
+        name = self.options.model_name
+        if models is None or name not in models.name:
+            listed = None if models is None else list(models.name)
+            msg = f"/gazebo/model_states: expected the model [{name}], got {listed}"
+            raise self._error(msg)
+        return conv.pose2d_from_msg(models.pose[models.name.index(name)])
 
     def _model_state_pose(self) -> Pose2D:
         request = msgs.GetModelStateRequest(self.options.model_name, "world")

@@ -6,8 +6,9 @@ Gazebo + jackal_gazebo + jackal_helper's collision publisher. Time is simulated 
 ``/use_sim_time`` true) and never rewinds: resets and world changes move the robot, not the clock.
 
 Modes:
-    real-time (``~realtime`` true): physics runs in ``~realtime_period`` ticks at 1x wall speed
-        while unpaused, like Gazebo; for demos, RViz and the policy node.
+    real-time (``~realtime`` true): physics runs in ``~realtime_period`` ticks at
+        ``~real_time_factor`` times wall speed (1x, like Gazebo, by default) while unpaused; for
+        demos, RViz, the policy node, and (faster than real time) whole navigation stacks.
     lock-step (``~realtime`` false): every ``/gazebo/unpause_physics`` runs exactly one control
         period (``~lockstep_period``) as fast as the CPU allows, then the node pauses itself. The
         period consumes the one ``/cmd_vel`` received since the previous period ended (waiting at
@@ -17,7 +18,8 @@ Modes:
 
 Parameters (read once at start into :class:`SimNodeConfig`):
     ~world (str, "world_0"): a name in worlds/ or a .world path (``~world_name`` is an alias).
-    ~realtime (bool, true), ~realtime_period (float, 0.02 s), ~lockstep_period (float, 0.2 s),
+    ~realtime (bool, true), ~realtime_period (float, 0.02 s), ~real_time_factor (float, 1; in
+    (0, 1000]: 10 runs ten sim seconds per wall second), ~lockstep_period (float, 0.2 s),
     ~cmd_timeout (float, 0.25 s sim time), ~cmd_wait (float, 1.0 s wall),
     ~spawn_x, ~spawn_y, ~spawn_yaw (float, 0 m, 0 m, 0 rad): where reset_world puts the robot.
     ~domain_randomization (str, ""), ~randomization_seed (int, 0): rehearsal imperfections (a
@@ -25,19 +27,26 @@ Parameters (read once at start into :class:`SimNodeConfig`):
     load_world, for trying a policy against a noisy robot in real time.
 Publishers:
     /front/scan (sensor_msgs/LaserScan), /odometry/filtered (nav_msgs/Odometry, odom ->
-    base_link, twist in base_link), /tf (odom -> base_link), /tf_static (base_link ->
-    front_laser), /collision (std_msgs/Bool: touched during the last tick or period),
+    base_link, twist in base_link), /tf (odom -> base_link, odom -> world), /tf_static
+    (base_link -> front_laser), /collision (std_msgs/Bool: touched during the last tick or period),
     /collision_count (std_msgs/UInt32: contact events since the last teleport; ours, not
     Gazebo's), /clock (rosgraph_msgs/Clock); for RViz: ~world_markers (visualization_msgs/
     MarkerArray, the obstacles, latched) and ~footprint (geometry_msgs/PolygonStamped, base_link,
     with every state while someone listens).
 Subscribers:
     /cmd_vel, /jackal_velocity_controller/cmd_vel (geometry_msgs/Twist); a command older than
-    ~cmd_timeout sim seconds is dropped and the robot brakes under its acceleration limits.
+    ~cmd_timeout sim seconds is dropped and the robot brakes under its acceleration limits. A
+    command with a non-finite component is taken as zero (a throttled warning), never a crash.
 Services:
     /gazebo/pause_physics, /gazebo/unpause_physics, /gazebo/reset_world (std_srvs/Empty),
-    /gazebo/set_model_state, /gazebo/get_model_state (gazebo_msgs types, model "jackal"),
+    /gazebo/set_model_state, /gazebo/get_model_state (gazebo_msgs types, model "jackal"; a pose
+    that is not finite, lies beyond 10 km or has no unit quaternion is refused, naming the field),
     ~load_world (std_srvs/Trigger; ours: loads the world named by ~world, resets to the spawn).
+Odometry (docs/deploy.md, "Frames"): as on a Jackal in Gazebo (conversions.OdomFrame), ``odom``
+    starts where the robot starts, axes along the world's; teleports by set_model_state and
+    reset_world move the robot but not its odometry's position (its heading follows the IMU, so
+    the world's); ~load_world starts the odometry afresh at the spawn, as a new Gazebo would.
+    The ground truth is /gazebo/get_model_state and /gazebo/model_states (world frame).
 Imperfections (issue 16): a teleport by /gazebo/set_model_state applies the ``imperfections`` of
     the ``~scenario`` the ROS backend set (sim/randomization.py), exactly as the in-process
     backend does: /front/scan then carries the noise, dropouts (+inf/NaN) and mount offset,
@@ -98,6 +107,9 @@ class SimNodeConfig:
     realtime: bool = spec(True, doc="run at 1x wall speed (else lock-step, one period/unpause)")
     realtime_period: float = spec(0.02, doc="physics + publishing tick in real-time mode (s); "
                                   "50 Hz is the LMS1xx scan rate", low=1e-3, high=1.0)
+    real_time_factor: float = spec(1.0, doc="real-time mode: sim seconds per wall second (10 "
+                                   "runs ten times faster than the wall clock)", low=0.0,
+                                   low_open=True, high=1000.0)
     lockstep_period: float = spec(0.2, doc="sim time per unpause in lock-step (s): the env's "
                                   "time_step", low=1e-3, high=10.0)
     cmd_timeout: float = spec(0.25, doc="drop a command older than this (sim s); "
@@ -150,6 +162,8 @@ class SimNode:
         self._rehearsal_rng = np.random.default_rng(config.randomization_seed)
         self._sim.set_pose(config.spawn)
         self._sim.apply(self._rehearsal_draw())
+        self._odom = conv.OdomFrame()
+        self._odom.start(self._sim.odometry)
 
         self._scan_pub = rospy.Publisher(ros_names.SCAN, LaserScan, queue_size=10)
         self._odom_pub = rospy.Publisher(ros_names.ODOM, Odometry, queue_size=10)
@@ -221,6 +235,7 @@ class SimNode:
 
     def _run_realtime(self) -> None:
         tick = self.config.realtime_period
+        wall_tick = tick / self.config.real_time_factor
         deadline = time.monotonic()
         while not rospy.is_shutdown():
             with self._cv:
@@ -228,13 +243,13 @@ class SimNode:
                     self._cv.wait(timeout=0.5)
                     deadline = time.monotonic()
                     continue
-                deadline += tick
-                # Rate limit to 1x on a condition wait (a command wakes it; it waits again).
+                deadline += wall_tick
+                # Rate limit on a condition wait (a command wakes it; it waits again).
                 while (left := deadline - time.monotonic()) > 0 and not rospy.is_shutdown():
                     self._cv.wait(timeout=left)
                 if self._paused:
                     continue
-                deadline = max(deadline, time.monotonic() - tick)  # never try to catch up
+                deadline = max(deadline, time.monotonic() - wall_tick)  # never try to catch up
                 self._publish_state(self._advance(tick))
 
     def _advance(self, duration: float) -> bool:
@@ -255,8 +270,9 @@ class SimNode:
         self._collision_pub.publish(Bool(bool(collided or sim.in_contact)))
         self._count_pub.publish(UInt32(sim.collision_count))
         self._publish_dynamic(t)
-        pose = sim.odometry  # the ground truth, or the drifting odometry (domain randomization)
-        self._tf.sendTransform(conv.odom_transform(pose, t))
+        # the true motion, or the drifting odometry (domain randomization), in odom
+        pose = self._odom.to_odom(sim.odometry)
+        self._tf.sendTransform([conv.odom_transform(pose, t), conv.world_transform(self._odom, t)])
         self._odom_pub.publish(conv.odometry_message(pose, sim.velocity, t))
         period = self.config.realtime_period if self.config.realtime else \
             self.config.lockstep_period
@@ -278,10 +294,19 @@ class SimNode:
     def _publish_world(self) -> None:
         self._world_pub.publish(conv.world_markers(self._sim.world, self.now))
 
-    def _teleport(self, pose: Pose2D, imperfections: Imperfections | None = None) -> None:
-        """Move the robot at rest, forget the command, publish the new state at the same time."""
+    def _teleport(self, pose: Pose2D, imperfections: Imperfections | None = None, *,
+                  restart_odometry: bool = False) -> None:
+        """Move the robot at rest, forget the command, publish the new state at the same time.
+
+        The odometry keeps its position (wheels do not feel a teleport) unless restarted.
+        """
+        before = self._sim.odometry
         self._sim.set_pose(pose)
         self._sim.apply(imperfections)  # the episode's, as the in-process backend applies them
+        if restart_odometry:
+            self._odom.start(self._sim.odometry)
+        else:
+            self._odom.teleport(before, self._sim.odometry)
         self._cmd, self._cmd_time, self._cmd_fresh = (0.0, 0.0), -math.inf, False
         self._publish_state(collided=self._sim.in_contact)
 
@@ -296,8 +321,15 @@ class SimNode:
             self._cv.notify_all()
 
     def _on_cmd(self, msg: Twist) -> None:
+        command = conv.twist_command(msg)
+        if not conv.twist_is_finite(msg):  # a broken sender must not take the launch down
+            parts = ", ".join(f"{getattr(vec, axis):g}" for vec in (msg.linear, msg.angular)
+                              for axis in "xyz")
+            rospy.logwarn_throttle(5.0, f"{rospy.get_name()}: expected a finite command, got "
+                                   f"linear, angular ({parts}); taken as zero")
+            command = (0.0, 0.0)
         with self._cv:
-            self._cmd, self._cmd_time, self._cmd_fresh = conv.twist_command(msg), self.now, True
+            self._cmd, self._cmd_time, self._cmd_fresh = command, self.now, True
             self._cv.notify_all()
 
     def _on_pause(self, _req: object) -> EmptyResponse:
@@ -325,14 +357,14 @@ class SimNode:
         moving = state.model_name in {o.name for o in self._sim.dynamic_obstacles}
         if state.model_name != MODEL_NAME and not moving:
             return response(False, f"SetModelState: model [{state.model_name}] does not exist")
-        if state.reference_frame not in ("", "world", "map", ros_names.ODOM_FRAME):
+        if state.reference_frame not in ("", "world", "map"):  # Gazebo's names of its world
             return response(False, f"SetModelState: expected reference_frame world, got "
                             f"[{state.reference_frame}]")
         try:
+            pose = conv.requested_pose(state.pose, where="SetModelState")
             if moving:  # a dynamic obstacle: moved, its motion goes on from there
                 with self._cv:
-                    self._sim.move_dynamic_obstacle(state.model_name,
-                                                    conv.pose2d_from_msg(state.pose))
+                    self._sim.move_dynamic_obstacle(state.model_name, pose)
                     self._publish_state(collided=self._sim.in_contact)
                 return response(True, "SetModelState: set model state done")
             # The episode's scenario (sim/scenario.py) as the ROS backend set it just before.
@@ -340,7 +372,7 @@ class SimNode:
                                           where=f"{rospy.get_name()}/scenario")
             with self._cv:
                 self._sim.set_dynamic_obstacles(scenario.dynamic_obstacles)
-                self._teleport(conv.pose2d_from_msg(state.pose), scenario.imperfections)
+                self._teleport(pose, scenario.imperfections)
         except RosJackalExtError as err:
             return response(False, str(err))
         return response(True, "SetModelState: set model state done (twist zeroed)")
@@ -370,7 +402,7 @@ class SimNode:
                 self._sim = self._make_sim(world)
                 self._clock_offset = offset - self._sim.time
                 self._publish_world()
-                self._teleport(self.config.spawn, self._rehearsal_draw())
+                self._teleport(self.config.spawn, self._rehearsal_draw(), restart_odometry=True)
         except RosJackalExtError as err:
             return TriggerResponse(False, str(err))
         return TriggerResponse(True, str(rospy.get_param("~world_path")))
