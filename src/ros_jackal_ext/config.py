@@ -24,7 +24,7 @@ import yaml
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
 
-__all__ = ["from_dict", "load_yaml", "spec", "to_dict"]
+__all__ = ["from_dict", "load_yaml", "parse_yaml", "spec", "to_dict", "yaml_error_text"]
 
 T = TypeVar("T")
 
@@ -52,6 +52,36 @@ MAX_YAML_BYTES = 16 << 20
 """Configs, task and path files are kilobytes; a bigger file is not one of them."""
 
 
+class _NoAliasLoader(yaml.SafeLoader):  # type: ignore[misc]  # PyYAML ships no types
+    """safe_load's loader without aliases.
+
+    A 2.8 KB file of nested ``*a`` references expands to billions of nodes (the "billion
+    laughs"), hanging the reader or exhausting memory. No config, card or path file of the
+    project needs an alias, so one is an error at its first use.
+    """
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise yaml.composer.ComposerError(
+                None, None, f"found alias *{event.anchor}: YAML aliases are not accepted "
+                "(write the value out)", event.start_mark)
+        return super().compose_node(parent, index)
+
+
+def yaml_error_text(err: yaml.YAMLError) -> str:
+    """One line for a YAML error: what went wrong and where (PyYAML's own text spans lines)."""
+    mark = getattr(err, "problem_mark", None)
+    problem = getattr(err, "problem", None) or str(err).splitlines()[0]
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+    return f"invalid YAML{where}: {problem}"
+
+
+def parse_yaml(text: str) -> Any:
+    """``yaml.safe_load`` without aliases (see :class:`_NoAliasLoader`); raises yaml.YAMLError."""
+    return yaml.load(text, Loader=_NoAliasLoader)
+
+
 def load_yaml(path: str | Path) -> dict[str, Any]:
     """Read a YAML mapping; errors name the file.
 
@@ -59,7 +89,7 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
     """
     file = Path(path)
     try:
-        data = yaml.safe_load(read_regular_bytes(file, limit=MAX_YAML_BYTES).decode("utf-8"))
+        data = parse_yaml(read_regular_bytes(file, limit=MAX_YAML_BYTES).decode("utf-8"))
     except FileNotFoundError as err:
         msg = "file not found"
         raise ConfigError(msg, where=file) from err
@@ -72,8 +102,7 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
         msg = f"expected a readable YAML file, got {err.strerror or err}"
         raise ConfigError(msg, where=file) from err
     except yaml.YAMLError as err:
-        msg = f"invalid YAML: {err}"
-        raise ConfigError(msg, where=file) from err
+        raise ConfigError(yaml_error_text(err), where=file) from err
     if data is None:
         return {}
     if not isinstance(data, dict):

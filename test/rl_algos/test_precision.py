@@ -14,7 +14,8 @@ TINY = {"obs_dim": 6, "hidden": 8, "batch_size": 16}
 
 
 def _never(config: TD3Config, device: torch.device) -> dict[str, float]:
-    raise AssertionError("a forced precision must not be measured")
+    msg = "a forced precision must not be measured"
+    raise AssertionError(msg)
 
 
 def _rates(fp32: float, bf16: float):
@@ -45,7 +46,8 @@ def test_auto_takes_bf16_only_where_native_and_faster(monkeypatch: pytest.Monkey
     assert (choice.setting, choice.native_bf16) == ("auto", native)
     assert choice.rates == {"fp32": fp32, "bf16": bf16}
     line = choice.line()
-    assert f"fp32 {fp32:.1f}" in line and f"bf16 {bf16:.1f}" in line
+    assert f"fp32 {fp32:.1f}" in line
+    assert f"bf16 {bf16:.1f}" in line
     assert line.startswith(f"learner precision: {'bf16' if expected else 'fp32'} ")
     assert ("no native bf16" in choice.reason) is (not native)
 
@@ -82,5 +84,6 @@ def test_a_record_round_trips_and_a_resume_keeps_the_first_reason() -> None:
     choice = Precision(bf16=True, setting="auto", reason="measured bf16 faster", device="cpu x",
                        native_bf16=True, rates={"fp32": 1.0, "bf16": 2.0})
     again = Precision.from_dict(choice.to_dict()).resumed("auto").resumed("auto")
-    assert again.bf16 and again.rates == choice.rates
+    assert again.bf16
+    assert again.rates == choice.rates
     assert again.reason == "resumed (measured bf16 faster)"

@@ -236,15 +236,15 @@ def test_policy_file_carries_its_control_period(tmp_path):
     assert load_policy(path).time_step == 0.2
 
 
-@pytest.mark.parametrize("bad", [0.0, -0.1, "0.1", None, True, float("inf")])
+@pytest.mark.parametrize("bad", [0.0, -0.1, "0.1", None, True, float("inf"), 1e-300, 1e9])
 def test_load_policy_rejects_a_bad_control_period(tmp_path, bad):
     path = tmp_path / "actor.safetensors"
     save_policy(path, tiny(seed=1).actor, [-1.0, -3.14], [2.0, 3.14], 0.2)
     _rewrite_meta(path, lambda meta: meta.update(time_step=bad))
-    with pytest.raises(ConfigError, match=r"actor.safetensors metadata: time_step: expected a "
-                                          r"finite number of seconds > 0"):
+    with pytest.raises(ConfigError, match=r"actor.safetensors metadata: time_step: expected "
+                                          r"seconds in \[0.001, 10\]"):
         load_policy(path)
-    with pytest.raises(ConfigError, match="time_step: expected a finite number"):
+    with pytest.raises(ConfigError, match=r"time_step: expected seconds in \[0.001, 10\]"):
         save_policy(path, tiny(seed=1).actor, [-1.0, -3.14], [2.0, 3.14], 0.0)
 
 

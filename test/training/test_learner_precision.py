@@ -12,7 +12,6 @@ from conftest import make_config, synthetic_episode
 
 from ros_jackal_ext.rl_algos import precision
 from ros_jackal_ext.training import checkpoints as ckpt
-from ros_jackal_ext.training.buffer_dir import BufferDir
 from ros_jackal_ext.training.episode_file import write_episode
 from ros_jackal_ext.training.learner import Learner, progress_path
 
@@ -48,10 +47,13 @@ def test_auto_is_logged_recorded_and_kept_on_resume(tmp_path: Path, arena_world:
     _train(first, range(20))
     assert json.loads(progress_path(logdir).read_text())["precision"]["bf16"] is True
     saved = ckpt.saved_precision(logdir)
-    assert saved is not None and saved.bf16 and saved.rates == {"fp32": 10.0, "bf16": 20.0}
+    assert saved is not None
+    assert saved.bf16
+    assert saved.rates == {"fp32": 10.0, "bf16": 20.0}
 
     def never(config: object, device: torch.device) -> dict[str, float]:
-        raise AssertionError("a resumed auto run must not measure again")
+        msg = "a resumed auto run must not measure again"
+        raise AssertionError(msg)
     monkeypatch.setattr(precision, "measure_rates", never)  # now fp32 would be chosen
     resumed = Learner(make_config(arena_world, td3=auto, training={"max_steps": 800}),
                       buffer, logdir, resume=True)

@@ -24,30 +24,41 @@ import torch
 import torch.nn.functional as F  # noqa: N812
 from torch import nn
 
+from ros_jackal_ext.config import spec
 from ros_jackal_ext.errors import ConfigError
 
 __all__ = ["Actor", "NetSizes", "TwinCritic", "features", "mlp"]
+
+MAX_FEATURES = 1 << 20
+"""Inputs per frame, actions, beams: a LiDAR has thousands of beams, not millions."""
+MAX_STACK = 1024
+"""Frames of history."""
+MAX_HIDDEN = 1 << 16
+"""Layer width: 65,536 is 128 times the thesis's; a file claiming more is damaged or hostile
+(sizes are checked before a network is built, which allocates hidden^2 floats per layer)."""
+MAX_LAYERS = 64
+"""Layers per encoder or head: the thesis has 2 each."""
 
 
 @dataclass(frozen=True)
 class NetSizes:
     """Network sizes shared by actor and critic (the thesis: 724 -> 512x4 -> 2)."""
 
-    obs_dim: int = 724
+    obs_dim: int = spec(724, low=1, high=MAX_FEATURES)
     """Features per frame: 720 laser beams + 2 goal + 2 last action."""
-    stack_frame: int = 1
+    stack_frame: int = spec(1, low=1, high=MAX_STACK)
     """Frames of history stacked in one observation."""
-    action_dim: int = 2
+    action_dim: int = spec(2, low=1, high=MAX_FEATURES)
     """Linear and angular velocity, normalised to [-1, 1]."""
-    hidden: int = 512
+    hidden: int = spec(512, low=1, high=MAX_HIDDEN)
     """Width of every hidden layer (encoder and head)."""
-    encoder_layers: int = 2
+    encoder_layers: int = spec(2, low=1, high=MAX_LAYERS)
     """Linear+ReLU layers of the observation encoder."""
-    head_layers: int = 2
+    head_layers: int = spec(2, low=1, high=MAX_LAYERS)
     """Linear+ReLU layers of the head after the encoder (upstream's unused num_layers is not it)."""
-    laser_beams: int = 720
+    laser_beams: int = spec(720, low=0, high=MAX_FEATURES)
     """Leading features of each frame that are LiDAR ranges (what ``laser_pool`` pools)."""
-    laser_pool: int = 1
+    laser_pool: int = spec(1, low=1, high=MAX_FEATURES)
     """Min-pool window over the beams (1: none; 8 turns 720 beams into 90 sectors of 3 deg)."""
     layer_norm: bool = False
     """LayerNorm (with gain and bias) before every hidden ReLU of actor and critics."""

@@ -64,6 +64,7 @@ class Precision:
 
     @property
     def name(self) -> str:
+        """"bf16" or "fp32"."""
         return "bf16" if self.bf16 else "fp32"
 
     def line(self) -> str:
@@ -74,6 +75,7 @@ class Precision:
                 f"updates/s {rates}; {self.device}, {native})")
 
     def to_dict(self) -> dict[str, Any]:
+        """JSON-able, for progress.json and the checkpoint."""
         return asdict(self)
 
     @classmethod
@@ -142,7 +144,8 @@ def measure_rates(config: TD3Config, device: torch.device) -> dict[str, float]:
                   actions=torch.rand((n, config.action_dim), generator=gen) * 2 - 1,
                   rewards=torch.randn(n, generator=gen),
                   next_observations=torch.rand(shape, generator=gen),
-                  not_dones=torch.ones(n), discounts=torch.full((n,), config.gamma ** config.n_step))
+                  not_dones=torch.ones(n),
+                  discounts=torch.full((n,), config.gamma ** config.n_step))
     rates: dict[str, float] = {}
     for bf16 in (False, True):
         forced = _forced(config, bf16, device, reason="measuring")

@@ -53,8 +53,12 @@ def strip_prefix(tensors: Mapping[str, torch.Tensor], prefix: str) -> dict[str, 
     return {k[len(head):]: v for k, v in tensors.items() if k.startswith(head)}
 
 
-def load_module(module: nn.Module, tensors: Mapping[str, torch.Tensor], *, where: str) -> None:
-    """load_state_dict with an error that names the missing, unexpected or mis-shaped entry."""
+def load_module(module: nn.Module, tensors: Mapping[str, torch.Tensor], *, where: str,
+                assign: bool = True) -> None:
+    """load_state_dict with an error that names the missing, unexpected or mis-shaped entry.
+
+    ``assign=False`` only checks names and shapes (a module on the meta device has no storage).
+    """
     own = module.state_dict()
     if set(own) != set(tensors):
         missing, extra = sorted(set(own) - set(tensors)), sorted(set(tensors) - set(own))
@@ -62,7 +66,8 @@ def load_module(module: nn.Module, tensors: Mapping[str, torch.Tensor], *, where
     for name, value in own.items():
         if tuple(tensors[name].shape) != tuple(value.shape):
             mismatch(where, name, f"shape {list(value.shape)}", list(tensors[name].shape))
-    module.load_state_dict(dict(tensors))
+    if assign:
+        module.load_state_dict(dict(tensors))
 
 
 def flatten_optimizer(optimizer: torch.optim.Optimizer
@@ -114,12 +119,28 @@ def save_policy(path: str | Path, actor: Actor, action_low: Sequence[float],
     atomic_write_bytes(path, data)
 
 
+TIME_STEP_RANGE = (1e-3, 10.0)
+"""Control periods a policy file may claim (s): a robot's controller runs at 0.1-1000 Hz; 1e-300
+would make a 100 s run take 1e302 steps and 1e9 would end every run in its first action."""
+
+
 def check_time_step(value: Any, *, where: str) -> float:
-    """A finite period > 0 s, else the canonical error naming ``where`` and ``time_step``."""
+    """A period in :data:`TIME_STEP_RANGE`, else the canonical error naming ``time_step``."""
+    low, high = TIME_STEP_RANGE
     if isinstance(value, bool) or not isinstance(value, int | float) or \
-            not (math.isfinite(value) and value > 0.0):
-        mismatch(where, "time_step", "a finite number of seconds > 0", repr(value))
+            not (math.isfinite(value) and low <= value <= high):
+        mismatch(where, "time_step", f"seconds in [{low:g}, {high:g}]", repr(value))
     return float(value)
+
+
+def _bounds(meta: dict[str, Any], key: str, file: Path) -> np.ndarray:
+    """An action bound list of finite numbers, else the error naming the file and the key."""
+    value = meta.get(key)
+    ok = isinstance(value, list) and value and all(
+        isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+    if not ok:
+        mismatch(str(file), f"metadata.{key}", "a list of finite numbers", repr(value)[:80])
+    return np.asarray(value, dtype=np.float32)
 
 
 class Policy:
@@ -161,16 +182,24 @@ def load_policy(path: str | Path) -> Policy:
     except (KeyError, json.JSONDecodeError) as err:
         msg = f"expected JSON metadata under '{META_KEY}'"
         raise ConfigError(msg, where=file, field="metadata") from err
+    if not isinstance(meta, dict):
+        mismatch(str(file), "metadata", "a JSON object", type(meta).__name__)
     if meta.get("format") != ACTOR_FILE_FORMAT:
         mismatch(str(file), "metadata.format", repr(ACTOR_FILE_FORMAT), repr(meta.get("format")))
+    if "sizes" not in meta:
+        mismatch(str(file), "metadata.sizes", "the network sizes", "nothing")
     sizes = from_dict(NetSizes, meta["sizes"], where=file, prefix="metadata.sizes")
-    low = np.asarray(meta["action_low"], dtype=np.float32)
-    high = np.asarray(meta["action_high"], dtype=np.float32)
+    low, high = (_bounds(meta, key, file) for key in ("action_low", "action_high"))
     if low.shape != (sizes.action_dim,) or high.shape != low.shape or not (high > low).all():
         mismatch(str(file), "metadata.action_low/high",
                  f"{sizes.action_dim} bounds with high > low", f"{low.tolist()}, {high.tolist()}")
     time_step = check_time_step(meta.get("time_step", LEGACY_TIME_STEP),
                                 where=f"{file} metadata")
+    with torch.device("meta"):  # shapes only: sizes that do not match the tensors allocate nothing
+        load_module(Actor(sizes), tensors, where=str(file), assign=False)
+    bad = [name for name, t in tensors.items() if not bool(torch.isfinite(t).all())]
+    if bad:
+        mismatch(str(file), bad[0], "finite weights", "NaN or inf")
     actor = Actor(sizes)
     load_module(actor, tensors, where=str(file))
     return Policy(actor, low, high, time_step)

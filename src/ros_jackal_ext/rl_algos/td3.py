@@ -21,7 +21,15 @@ from ros_jackal_ext.config import from_dict, spec, to_dict
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos import serialize
 from ros_jackal_ext.rl_algos.actions import explore
-from ros_jackal_ext.rl_algos.nets import Actor, NetSizes, TwinCritic
+from ros_jackal_ext.rl_algos.nets import (
+    MAX_FEATURES,
+    MAX_HIDDEN,
+    MAX_LAYERS,
+    MAX_STACK,
+    Actor,
+    NetSizes,
+    TwinCritic,
+)
 from ros_jackal_ext.rl_algos.precision import Precision, choose_precision
 from ros_jackal_ext.rl_algos.replay import Batch
 
@@ -56,23 +64,23 @@ class TD3Config:
     """Std of the Gaussian exploration noise at the start of training, normalised units."""
     exploration_noise_end: float = spec(0.0999, low=0.0)
     """Std of the exploration noise at the end (linear schedule over training steps)."""
-    hidden: int = spec(512, low=1)
+    hidden: int = spec(512, low=1, high=MAX_HIDDEN)
     """Width of every hidden layer."""
-    encoder_layers: int = spec(2, low=1)
+    encoder_layers: int = spec(2, low=1, high=MAX_LAYERS)
     """Linear+ReLU layers of each observation encoder."""
-    head_layers: int = spec(2, low=1)
+    head_layers: int = spec(2, low=1, high=MAX_LAYERS)
     """Linear+ReLU layers of each head.
 
     Upstream's num_layers key is unused; this is the real one."""
-    laser_pool: int = spec(1, low=1)
+    laser_pool: int = spec(1, low=1, high=MAX_FEATURES)
     """Min-pool window over the 720 beams before the encoders (1: the thesis's raw beams)."""
     layer_norm: bool = spec(False)
     """LayerNorm before every hidden ReLU of actor and critics (the thesis: none)."""
-    stack_frame: int = spec(1, low=1)
+    stack_frame: int = spec(1, low=1, high=MAX_STACK)
     """Observation frames stacked (history length)."""
-    obs_dim: int = spec(724, low=1)
+    obs_dim: int = spec(724, low=1, high=MAX_FEATURES)
     """Features per frame: 720 laser + 2 goal + 2 last action."""
-    action_dim: int = spec(2, low=1)
+    action_dim: int = spec(2, low=1, high=MAX_FEATURES)
     """Action components (v, w)."""
     buffer_size: int = spec(800_000, low=2)
     """Replay buffer capacity in observation rows."""
@@ -132,8 +140,11 @@ class TD3:
     """Actor, twin critic, their targets and Adam optimisers; :meth:`update` is Algorithm 1."""
 
     def __init__(self, config: TD3Config, precision: Precision | None = None) -> None:
-        """Build the networks; ``precision`` is a choice made earlier (a resumed run's), else
-        ``config.bf16`` is resolved here (``auto`` measures for a few seconds)."""
+        """Build the networks and their optimisers.
+
+        ``precision`` is a choice made earlier (a resumed run's); without it ``config.bf16`` is
+        resolved here (``auto`` measures for a few seconds).
+        """
         self.config = config
         self.device = resolve_device(config.device)
         self.precision = precision or choose_precision(config, self.device)

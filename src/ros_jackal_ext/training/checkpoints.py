@@ -39,9 +39,19 @@ from ros_jackal_ext.rl_algos.precision import Precision
 from ros_jackal_ext.rl_algos.replay import ReplayBuffer
 from ros_jackal_ext.rl_algos.td3 import TD3
 
-__all__ = ["CHECKPOINT_VERSION", "Checkpoint", "clean_temporaries", "latest_checkpoint",
-           "load_checkpoint", "load_init_weights", "numpy_rng_state", "restore_numpy_rng",
-           "run_id_for_resume", "saved_precision", "save_checkpoint"]
+__all__ = [
+    "CHECKPOINT_VERSION",
+    "Checkpoint",
+    "clean_temporaries",
+    "latest_checkpoint",
+    "load_checkpoint",
+    "load_init_weights",
+    "numpy_rng_state",
+    "restore_numpy_rng",
+    "run_id_for_resume",
+    "save_checkpoint",
+    "saved_precision",
+]
 
 log = logging.getLogger(__name__)
 
