@@ -80,8 +80,13 @@ def test_bags_import_only_sim():
     assert _violations({"bags"}, BASE | {"sim"}) == []
 
 
+def test_navigation_sits_on_sim_envs_and_the_policy_files():
+    """The stack the evaluation measures and the ROS node runs: no rospy, no evaluation."""
+    assert _violations({"navigation"}, BASE | {"sim", "envs", "rl_algos"}) == []
+
+
 def test_nothing_below_evaluation_imports_it():
-    below = {"sim", "envs", "rl_algos", "bags"} | BASE
+    below = {"sim", "envs", "rl_algos", "bags", "navigation"} | BASE
     assert sorted(f"{m} imports {d}" for m, deps in GRAPH.items() if _area(m) in below
                   for d in deps if _area(d) == "evaluation") == []
 
@@ -90,7 +95,8 @@ def test_the_base_modules_import_only_each_other():
     assert _violations(BASE, set()) == []
 
 
-@pytest.mark.parametrize("area", ["sim", "envs", "rl_algos", "bags", "evaluation", "training"])
+@pytest.mark.parametrize("area", ["sim", "envs", "rl_algos", "bags", "navigation", "evaluation",
+                                  "training"])
 def test_only_ros_imports_rospy(area):
     ros_modules = {"rospy", "rosgraph", "roslaunch", "rospkg", "tf2_ros", "genpy"}
     bad = sorted(m for m, file in MODULES.items() if _area(m) == area

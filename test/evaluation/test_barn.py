@@ -35,6 +35,8 @@ from ros_jackal_ext.evaluation.barn import (
 from ros_jackal_ext.evaluation.path_sets import TestPath
 from ros_jackal_ext.evaluation.results import COLUMNS, compare, read_result_dir
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
+from ros_jackal_ext.navigation.stack import NavigationStack
+from ros_jackal_ext.rl_algos.nets import NetSizes
 from ros_jackal_ext.sim.geometry import Bounds, Box, Cylinder, World
 from ros_jackal_ext.sim.sdf import load_world, save_world
 
@@ -133,15 +135,28 @@ def test_a_robot_that_never_moves_times_out_100_s_after_the_reset():
     assert (out.status, out.time, out.clock_start) == ("timeout", 100.0, None)
 
 
+class _Straight:
+    """A driver that always commands (v, 0)."""
+
+    sizes, time_step = NetSizes(), 0.2
+
+    def __init__(self, v: float) -> None:
+        self.v = v
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        return np.array([self.v, 0.0], np.float32)
+
+
 def test_live_runs_stop_where_the_protocol_ends_them(tmp_path):
     """Through the real runner: a standing robot at 100 s, a slow straight drive at 1 m."""
     (world,) = load_barn_worlds(barn_folder(tmp_path / "b", ids=(0,), cylinders_at=()), None)
-    env, tap = make_eval_env(SimBackend(), barn_score(), None, 1, success_radius=1.0)
+    env, tap = make_eval_env(SimBackend(), barn_score(), success_radius=1.0)
     path = TestPath(world.name, BARN_START, BARN_GOAL, world.length, str(world.world))
     ends = {}
     for name, v in (("stand", 0.0), ("drive", 0.5)):
-        record = run_path(env, tap, lambda obs, v=v: np.array([v, 0.0], np.float32), path, 0,
-                          barn_score(), seed=0, success_radius=1.0, until=ProtocolClock())
+        stack = NavigationStack(_Straight(v), env.config)
+        record = run_path(env, tap, stack, path, 0, barn_score(), seed=0, success_radius=1.0,
+                          until=ProtocolClock())
         s = record.samples
         ends[name] = (barn_outcome(s.times, s.poses, s.collided, world.length), s)
     env.close()

@@ -12,14 +12,11 @@ from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.observation import build_observation
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import load_paths
-from ros_jackal_ext.evaluation.planner import (
-    DwaPolicy,
-    PlannerConfig,
-    ShieldedPolicy,
-    load_driver,
-)
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import ScoreConfig
+from ros_jackal_ext.navigation.dwa import DwaPolicy, ShieldedPolicy, load_driver
+from ros_jackal_ext.navigation.planner import PlannerConfig
+from ros_jackal_ext.navigation.stack import NavigationStack
 from ros_jackal_ext.rl_algos.nets import Actor, NetSizes
 from ros_jackal_ext.rl_algos.serialize import Policy, load_policy, save_policy
 from ros_jackal_ext.sim.geometry import Box, Pose2D, World
@@ -62,8 +59,9 @@ def test_never_commands_into_a_wall_ahead():
 def test_drives_a_barn_world_to_its_goal_without_a_contact():
     path = next(p for p in load_paths("barn_test").paths if p.name == "barn_20")
     score = ScoreConfig()
-    env, tap = make_eval_env(SimBackend(), score, PlannerConfig(), stack_frame=1)
-    record = run_path(env, tap, DwaPolicy(), path, 0, score, seed=0, success_radius=0.5)
+    env, tap = make_eval_env(SimBackend(), score)
+    stack = NavigationStack(DwaPolicy(), env.config, PlannerConfig())
+    record = run_path(env, tap, stack, path, 0, score, seed=0, success_radius=0.5)
     assert record.metrics.reached
     assert record.metrics.collisions == 0
     assert record.metrics.time_s < 20.0  # it drives at speed, not at a crawl
@@ -123,7 +121,7 @@ def _boxed_in() -> tuple[np.ndarray, Simulator]:
 
 
 def test_boxed_in_it_stands_still_unless_told_to_move_and_then_backs_out():
-    from ros_jackal_ext.evaluation.planner import DwaConfig
+    from ros_jackal_ext.navigation.dwa import DwaConfig
 
     obs, sim = _boxed_in()
     v, w = DwaPolicy()(obs)
@@ -137,7 +135,7 @@ def test_boxed_in_it_stands_still_unless_told_to_move_and_then_backs_out():
 
 
 def test_remembered_points_bound_the_arcs_as_the_scan_does():
-    from ros_jackal_ext.evaluation.planner import DwaConfig
+    from ros_jackal_ext.navigation.dwa import DwaConfig
 
     obs, _ = _boxed_in()
     moving = DwaPolicy(DwaConfig(reverse_v=0.5, standstill=False))

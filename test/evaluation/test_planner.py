@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from ros_jackal_ext.evaluation.planner import OCCUPIED, GlobalPlanner, PlannerConfig
+from ros_jackal_ext.navigation.planner import OCCUPIED, GlobalPlanner, PlannerConfig
 from ros_jackal_ext.sim.geometry import Box, Pose2D, World
 from ros_jackal_ext.sim.simulator import Simulator
 

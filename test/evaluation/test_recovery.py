@@ -7,14 +7,17 @@ from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import load_paths
-from ros_jackal_ext.evaluation.planner import (
-    DwaPolicy,
-    PlannerConfig,
+from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
+from ros_jackal_ext.evaluation.score import ScoreConfig
+from ros_jackal_ext.navigation.dwa import DwaPolicy
+from ros_jackal_ext.navigation.planner import PlannerConfig
+from ros_jackal_ext.navigation.stack import (
+    RECOVERY,
+    NavigationStack,
     RecoveryConfig,
     planner_mode,
 )
-from ros_jackal_ext.evaluation.runner import Recovery, make_eval_env, run_path
-from ros_jackal_ext.evaluation.score import ScoreConfig
+from ros_jackal_ext.rl_algos.nets import NetSizes
 
 SCORE = ScoreConfig(reference_time_s=20.0, max_time_s=40.0)
 
@@ -26,30 +29,32 @@ def _barn_20():
 class StandStill:
     """A driver that never moves: stuck from its first step."""
 
+    sizes = NetSizes()
+    time_step = 0.2
+
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         return np.zeros(2, dtype=np.float32)
 
 
 def _drive(driver, recovery: RecoveryConfig | None):
-    env, tap = make_eval_env(SimBackend(), SCORE, PlannerConfig() if recovery else None,
-                             stack_frame=1, recovery=recovery)
+    env, tap = make_eval_env(SimBackend(), SCORE)
+    stack = NavigationStack(driver, env.config, PlannerConfig() if recovery else None, recovery)
     try:
-        return run_path(env, tap, driver, _barn_20(), 0, SCORE, seed=0, success_radius=0.5), env
+        return run_path(env, tap, stack, _barn_20(), 0, SCORE, seed=0, success_radius=0.5), stack
     finally:
         env.close()
 
 
 @pytest.mark.parametrize("window_s", [2.0, 5.0])
 def test_a_robot_that_stands_still_is_taken_over_after_the_window_and_reaches_the_goal(window_s):
-    record, env = _drive(StandStill(), RecoveryConfig(window_s=window_s))
+    record, stack = _drive(StandStill(), RecoveryConfig(window_s=window_s))
     assert record.metrics.reached
     assert record.metrics.collisions == 0
     poses, times = record.samples.poses, record.samples.times
     moved = np.flatnonzero(np.hypot(*(poses[:, :2] - poses[0, :2]).T) > 1e-6)
     # the first command that moves it is sent at the first step at least window_s in
     assert window_s <= times[moved[0]] <= window_s + 0.4 + 1e-9
-    assert isinstance(env, Recovery)
-    assert env.recovering
+    assert stack.mode == RECOVERY
     assert len(record.plan) > 2  # the planner's plan, as --planner global records it
 
 
@@ -61,9 +66,9 @@ def test_without_recovery_the_same_robot_never_moves():
 
 def test_a_driver_that_makes_progress_keeps_the_wheel():
     # DWA reaches this goal without ever standing 5 s: the run is the one without the rule
-    with_rule, env = _drive(DwaPolicy(), RecoveryConfig())
+    with_rule, stack = _drive(DwaPolicy(), RecoveryConfig())
     without, _ = _drive(DwaPolicy(), None)
-    assert not env.recovering
+    assert stack.mode != RECOVERY
     assert with_rule.metrics.reached
     np.testing.assert_array_equal(with_rule.samples.poses, without.samples.poses)
 
@@ -71,8 +76,8 @@ def test_a_driver_that_makes_progress_keeps_the_wheel():
 def test_progress_must_beat_the_best_distance_by_progress_m():
     # stuck means no new best by progress_m: a robot inching towards the goal is still stuck
     inch = RecoveryConfig(window_s=2.0, progress_m=5.0)
-    record, env = _drive(DwaPolicy(), inch)
-    assert env.recovering  # DWA drives all along, so the run still reaches the goal
+    record, stack = _drive(DwaPolicy(), inch)
+    assert stack.mode == RECOVERY  # DWA drives all along, so the run still reaches the goal
     assert record.metrics.reached
 
 

@@ -174,21 +174,27 @@ def test_evaluate_perturb_bad_input(tmp_path, open_paths, tiny_policy, perturb, 
 def test_the_planner_and_its_local_goal_use_the_drifting_odometry():
     """With drift the mapless planner plans from where the robot believes it is (as on a robot)."""
     from ros_jackal_ext.envs.backends import SimBackend
-    from ros_jackal_ext.evaluation.planner import PlannerConfig
     from ros_jackal_ext.evaluation.runner import make_eval_env
     from ros_jackal_ext.evaluation.score import ScoreConfig
+    from ros_jackal_ext.navigation.dwa import DwaPolicy
+    from ros_jackal_ext.navigation.planner import PlannerConfig
+    from ros_jackal_ext.navigation.stack import NavigationStack
 
-    env, tap = make_eval_env(SimBackend(), ScoreConfig(), PlannerConfig(), 1,
+    env, tap = make_eval_env(SimBackend(), ScoreConfig(),
                              domain_randomization={"odometry": {"drift_xy": 0.3}})
-    wrapper = env
+    stack = NavigationStack(DwaPolicy(), env.config, PlannerConfig())
     try:
         env.reset(seed=1, options={"world": "race", "start": (2.0, -8.5, 0.0),
                                    "goal": (8.5, -8.5, 0.0)})
+        stack.reset(tap.last.pose, (8.5, -8.5))
+        stack.observe(tap.last.scan, tap.last.believed, tap.last.time)
         replans = 0
         for _ in range(30):
-            before = wrapper.planner.plan.copy()
+            before = stack.plan().copy()
             env.step(np.array([0.8, 0.0], dtype=np.float32))
-            plan, last = wrapper.planner.plan, tap.last
+            last = tap.last
+            stack.observe(last.scan, last.believed, last.time)
+            plan = stack.plan()
             if plan.shape != before.shape or not np.array_equal(plan, before):
                 replans += 1
                 assert tuple(plan[0]) == (last.odometry.x, last.odometry.y)

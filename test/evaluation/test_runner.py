@@ -4,10 +4,11 @@ import pytest
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
 from ros_jackal_ext.evaluation.path_sets import load_paths
-from ros_jackal_ext.evaluation.planner import PlannerConfig
 from ros_jackal_ext.evaluation.results import COLUMNS, compare, read_result_dir
 from ros_jackal_ext.evaluation.runner import make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import ScoreConfig
+from ros_jackal_ext.navigation.planner import PlannerConfig
+from ros_jackal_ext.navigation.stack import NavigationStack
 from ros_jackal_ext.rl_algos.serialize import load_policy
 
 PATHS = """world: race  # default world
@@ -63,9 +64,9 @@ def test_runs_continue_after_collisions_until_a_stop_rule(tiny_policy):
     # a tight time limit: the run ends at 6 s unless another rule ends it first
     score = ScoreConfig(reference_time_s=3.0, max_time_s=6.0)
     path = load_paths("race").paths[3]
-    env, tap = make_eval_env(SimBackend(), score, PlannerConfig(), stack_frame=1)
-    record = run_path(env, tap, load_policy(tiny_policy), path, 0, score, seed=0,
-                      success_radius=0.5)
+    env, tap = make_eval_env(SimBackend(), score)
+    stack = NavigationStack(load_policy(tiny_policy), env.config, PlannerConfig())
+    record = run_path(env, tap, stack, path, 0, score, seed=0, success_radius=0.5)
     m = record.metrics
     assert m.time_s == pytest.approx(6.0) or m.collisions > score.max_collisions or m.reached
     assert m.steps == len(record.samples.times) - 1
@@ -74,18 +75,32 @@ def test_runs_continue_after_collisions_until_a_stop_rule(tiny_policy):
     np.testing.assert_allclose(record.samples.poses[0], path.start)
 
 
+class _Seen:
+    """A driver that stands still and keeps the observations it was shown."""
+
+    def __init__(self, policy):
+        self.sizes, self.time_step = policy.sizes, policy.time_step
+        self.seen: list[np.ndarray] = []
+
+    def __call__(self, obs):
+        self.seen.append(obs)
+        return np.zeros(2, dtype=np.float32)
+
+
 @pytest.mark.parametrize("lookahead", [1.0, 3.0])
-def test_the_local_goal_sits_lookahead_metres_along_the_plan(lookahead):
+def test_the_local_goal_sits_lookahead_metres_along_the_plan(lookahead, tiny_policy):
     from ros_jackal_ext.envs.observation import GOAL_SCALE, NUM_BEAMS
 
     path = load_paths("race").paths[0]
-    env, _ = make_eval_env(SimBackend(), ScoreConfig(), PlannerConfig(lookahead=lookahead),
-                           stack_frame=1)
-    try:
-        obs, _ = env.reset(seed=0, options={"world": path.world, "start": path.start,
-                                            "goal": (*path.goal, 0.0)})
+    one_step = ScoreConfig(reference_time_s=0.1, max_time_s=0.2)
+    env, tap = make_eval_env(SimBackend(), one_step)
+    driver = _Seen(load_policy(tiny_policy))
+    try:  # the driver is shown the first observation
+        run_path(env, tap, NavigationStack(driver, env.config, PlannerConfig(lookahead=lookahead)),
+                 path, 0, one_step, seed=0, success_radius=0.5)
     finally:
         env.close()
+    obs = driver.seen[0]
     final = float(np.hypot(path.goal[0] - path.start[0], path.goal[1] - path.start[1]))
     local = float(np.hypot(*(obs[NUM_BEAMS:NUM_BEAMS + 2] + 1.0) * GOAL_SCALE))
     assert final > lookahead + 1.0  # so the local goal is not simply the final goal

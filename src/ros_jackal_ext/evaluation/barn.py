@@ -518,7 +518,6 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     Raises:
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
     """
-    from ros_jackal_ext.evaluation.planner import load_driver, planner_mode
     from ros_jackal_ext.evaluation.runner import (
         CLOCK_START_S,
         bag_name,
@@ -526,6 +525,8 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
         make_eval_env,
         run_path,
     )
+    from ros_jackal_ext.navigation.dwa import load_driver
+    from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
 
     if settings.runs < 1:
         msg = f"expected an integer >= 1, got {settings.runs}"
@@ -550,9 +551,9 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     if todo:
         backend = driver_backend(settings.backend, policy.time_step)
         score = barn_score()
-        env, tap = make_eval_env(backend, score, planner, policy.sizes.stack_frame,
-                                 policy.time_step, success_radius=SUCCESS_RADIUS_M,
-                                 recovery=recovery)
+        env, tap = make_eval_env(backend, score, policy.time_step,
+                                 success_radius=SUCCESS_RADIUS_M)
+        stack = NavigationStack(policy, env.config, planner, recovery)
         try:
             for w, run in todo:
                 start = start_pose(settings.seed, w.idx, run, settings.runs)
@@ -563,7 +564,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
                     recorder = BagRecorder(bag_name(settings.record_bags, _test_path(w), run))
                     recorder.open()
                 try:
-                    record = run_path(env, tap, policy, _test_path(w, start), run, score,
+                    record = run_path(env, tap, stack, _test_path(w, start), run, score,
                                       seed=settings.seed + run, success_radius=SUCCESS_RADIUS_M,
                                       recorder=recorder, clock_s=CLOCK_START_S,
                                       until=ProtocolClock())

@@ -15,7 +15,6 @@ from pathlib import Path
 
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths, load_paths
-from ros_jackal_ext.evaluation.planner import planner_mode
 from ros_jackal_ext.evaluation.results import Row, write_result_dir
 from ros_jackal_ext.evaluation.runner import (
     CLOCK_START_S,
@@ -25,6 +24,7 @@ from ros_jackal_ext.evaluation.runner import (
     run_path,
 )
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure, preset
+from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
 
 __all__ = ["EvalSettings", "analyze_bags", "evaluate"]
 
@@ -58,7 +58,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
         ConfigError: bad model, path file, preset or planner name (named).
     """
     from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.evaluation.planner import load_driver
+    from ros_jackal_ext.navigation.dwa import load_driver
     from ros_jackal_ext.sim.randomization import parse_perturbation
 
     planner, recovery = planner_mode(settings.planner, settings.lookahead, "evaluate")
@@ -74,10 +74,9 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                     raise ConfigError(msg, where=bag, field="--record-bags")
     policy = load_driver(settings.model)
     backend = driver_backend(settings.backend, policy.time_step)
-    env, tap = make_eval_env(backend, score, planner,
-                             policy.sizes.stack_frame, policy.time_step,
-                             domain_randomization=perturbation.as_dict() or None,
-                             recovery=recovery)
+    env, tap = make_eval_env(backend, score, policy.time_step,
+                             domain_randomization=perturbation.as_dict() or None)
+    stack = NavigationStack(policy, env.config, planner, recovery)
     success_radius = EnvConfig().success_radius
     records: list[RunRecord] = []
     clock = CLOCK_START_S
@@ -91,7 +90,7 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                     recorder = BagRecorder(bag_name(settings.record_bags, path, run))
                     recorder.open()
                 try:
-                    record = run_path(env, tap, policy, path, run, score,
+                    record = run_path(env, tap, stack, path, run, score,
                                       seed=settings.seed + run, success_radius=success_radius,
                                       recorder=recorder, clock_s=clock)
                 finally:

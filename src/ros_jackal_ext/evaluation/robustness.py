@@ -116,8 +116,9 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
             or model.
     """
     from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.evaluation.planner import load_driver
     from ros_jackal_ext.evaluation.runner import driver_backend, make_eval_env, run_path
+    from ros_jackal_ext.navigation.dwa import load_driver
+    from ros_jackal_ext.navigation.stack import NavigationStack
 
     if not settings.models:
         msg = "expected at least one --model, got none"
@@ -148,10 +149,11 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
                     records, rows = clean  # the perfect level: driven once per model
                 else:
                     env, tap = make_eval_env(
-                        backend, score, None, policy.sizes.stack_frame, policy.time_step,
+                        backend, score, policy.time_step,
                         domain_randomization=cell.randomization.as_dict() or None)
+                    stack = NavigationStack(policy, env.config)
                     try:
-                        records = [run_path(env, tap, policy, path, run, score,
+                        records = [run_path(env, tap, stack, path, run, score,
                                             seed=settings.seed + run,
                                             success_radius=success_radius)
                                    for path in path_set.paths for run in range(settings.runs)]

@@ -8,13 +8,12 @@ changes what the env is asked:
   goal reached, distance past ``max_distance x optimal``, more than ``max_collisions``
   collisions, or the time limit (the thesis's failure conditions, section 4.2.5).
 * The backend is wrapped in a :class:`Tap` that remembers the last transition and command, the
-  raw material for the bag and the planner (the env's observation clips the scan at 5 m).
-* With ``planner="global"`` a :class:`LocalGoal` wrapper replaces the goal entries of each
-  observation by the planner's local goal, rebuilt with the same observation function and the
-  env's config, before any frame stacking; the policy never sees the final goal (Experiment 2).
-* With ``planner="recovery"`` a :class:`Recovery` wrapper lets the driver steer on the final
-  goal while the planner maps every scan; once the robot is stuck (``RecoveryConfig``), DWA on
-  the planner's local goal, the classical pair, drives for the rest of the run.
+  raw material for the bag and the navigation stack (the env's observation clips the scan at
+  5 m).
+* What drives is a :class:`~ros_jackal_ext.navigation.stack.NavigationStack` (driver, optional
+  mapless planner and recovery), the object the ROS nav node runs: every period it is handed
+  the tap's newest scan, believed pose and time and its command is what the env steps by. The
+  env's own observation goes unused; the stack builds the same one with the same function.
 """
 
 from __future__ import annotations
@@ -22,23 +21,15 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, SupportsFloat
+from typing import TYPE_CHECKING, Any
 
-import gymnasium as gym
 import numpy as np
 
 from ros_jackal_ext.envs.backends import Backend, Transition, make_backend
-from ros_jackal_ext.envs.env_config import EnvConfig
-from ros_jackal_ext.envs.observation import build_observation
+from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
 from ros_jackal_ext.evaluation.path_sets import TestPath
-from ros_jackal_ext.evaluation.planner import (
-    DwaConfig,
-    DwaPolicy,
-    GlobalPlanner,
-    PlannerConfig,
-    RecoveryConfig,
-)
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, ScoreConfig, measure
+from ros_jackal_ext.navigation.stack import NavigationStack
 from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World
 from ros_jackal_ext.sim.scenario import Scenario
@@ -46,8 +37,7 @@ from ros_jackal_ext.sim.scenario import Scenario
 if TYPE_CHECKING:  # rosbags loads only when bags are recorded
     from ros_jackal_ext.bags.recorder import BagRecorder
 
-__all__ = ["CLOCK_START_S", "LocalGoal", "Recovery", "Tap", "bag_name", "driver_backend",
-           "make_eval_env", "run_path"]
+__all__ = ["CLOCK_START_S", "Tap", "bag_name", "driver_backend", "make_eval_env", "run_path"]
 
 CLOCK_START_S = 1.0
 """First bag stamp (s): ROS reads time 0 as 'no stamp'."""
@@ -91,129 +81,6 @@ class Tap:
         self.inner.close()
 
 
-class LocalGoal(gym.ObservationWrapper[np.ndarray, np.ndarray, np.ndarray]):
-    """Feed the mapless planner's local goal to the policy in place of the final goal.
-
-    Args:
-        env: the evaluation env (not yet frame-stacked).
-        tap: the Tap the env drives, whose last transition the planner reads.
-        env_config: the env's config, which sets the observation's scaling.
-        config: the planner's settings.
-    """
-
-    def __init__(self, env: gym.Env[np.ndarray, np.ndarray], tap: Tap, env_config: EnvConfig,
-                 config: PlannerConfig | None = None) -> None:
-        super().__init__(env)
-        self.tap = tap
-        self.env_config = env_config
-        self.config = config or PlannerConfig()
-        self.planner: GlobalPlanner | None = None
-
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
-              ) -> tuple[np.ndarray, dict[str, Any]]:
-        """Reset the env and start a fresh planner towards this episode's goal."""
-        obs, info = self.env.reset(seed=seed, options=options)
-        goal = info["goal"]
-        self.planner = GlobalPlanner((goal.x, goal.y), info["pose"], self.config)
-        return self.observation(obs), info
-
-    def observation(self, observation: np.ndarray) -> np.ndarray:
-        """Rebuild the observation with the planner's local goal in place of the final goal."""
-        assert self.planner is not None, "observation() before reset()"
-        return _planned_observation(self.tap, self.env_config, self.planner)
-
-
-RECOVERY_REVERSE_V = 0.5
-"""Fastest reverse of the recovery's DWA (m/s)."""
-REMEMBER_M = 2.0
-"""Radius of the map's obstacles the recovery's arcs must clear (m): a 1.2 s arc at 1.5 m/s."""
-
-
-class Recovery(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
-    """Hand a stuck robot to the classical pair: DWA on the mapless planner's local goal.
-
-    The driver's commands pass through untouched and it sees the env's own observation (the
-    final goal), while the planner folds in every scan, so the map is ready when it is needed.
-    Once the robot has been ``window_s`` without progress (``RecoveryConfig``), every command is
-    DWA's, aimed at the planner's local goal, for the rest of the run: move_base's idea of a
-    recovery behaviour, with the pair that needs a map as the recovery of one that has a scan.
-
-    Args:
-        env: the evaluation env (not yet frame-stacked).
-        tap: the Tap the env drives, whose last transition the planner reads.
-        env_config: the env's config, which sets the observation's scaling.
-        time_step: the env's seconds per action (DWA's window is one period's reach).
-        planner: the planner's settings.
-        rule: when the robot counts as stuck.
-    """
-
-    def __init__(self, env: gym.Env[np.ndarray, np.ndarray], tap: Tap, env_config: EnvConfig,
-                 time_step: float, planner: PlannerConfig | None = None,
-                 rule: RecoveryConfig | None = None) -> None:
-        super().__init__(env)
-        self.tap = tap
-        self.env_config = env_config
-        self.config = planner or PlannerConfig()
-        self.rule = rule or RecoveryConfig()
-        # It must not stand still where the driver did, and may back out of where it stands,
-        # slowly (as move_base's recoveries do).
-        self.dwa = DwaPolicy(DwaConfig(control_period=time_step, reverse_v=RECOVERY_REVERSE_V,
-                                       standstill=False))
-        self.planner: GlobalPlanner | None = None
-        self.recovering = False
-        """True from the step the robot was found stuck to the end of the run."""
-        self._best = (math.inf, 0.0)  # (least distance to the goal, sim time it was reached)
-        self._planned = np.zeros(0, dtype=np.float32)  # DWA's observation, once recovering
-        self._pose = Pose2D(0.0, 0.0, 0.0)  # the robot's belief at the last transition
-
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
-              ) -> tuple[np.ndarray, dict[str, Any]]:
-        """Reset the env, start a fresh planner and give the driver the wheel."""
-        obs, info = self.env.reset(seed=seed, options=options)
-        goal = info["goal"]
-        self.planner = GlobalPlanner((goal.x, goal.y), info["pose"], self.config)
-        self.recovering = False
-        self._best = (math.inf, 0.0)
-        self._watch()
-        return obs, info
-
-    def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool,
-                                                dict[str, Any]]:
-        """Send the driver's command, or DWA's once the robot has been found stuck."""
-        assert self.planner is not None, "step() before reset()"
-        if self.recovering:  # arcs clear the map's obstacles too: backing out is blind
-            action = self.dwa(self._planned, self.planner.occupied_near(self._pose, REMEMBER_M))
-        result = self.env.step(action)
-        self._watch()
-        return result
-
-    def _watch(self) -> None:
-        """Apply the stuck rule to the newest pose and map its scan (planning once stuck)."""
-        last, planner = self.tap.last, self.planner
-        assert last is not None, "step() before reset()"
-        assert planner is not None, "step() before reset()"
-        pose = self._pose = last.believed
-        distance = math.hypot(planner.goal[0] - pose.x, planner.goal[1] - pose.y)
-        if distance <= self._best[0] - self.rule.progress_m or math.isinf(self._best[0]):
-            self._best = (distance, last.time)
-        elif last.time - self._best[1] >= self.rule.window_s:
-            self.recovering = True
-        if self.recovering:  # DWA's observation: the scan folded in, replanned when due
-            self._planned = _planned_observation(self.tap, self.env_config, planner)
-        else:
-            planner.integrate_scan(pose, last.scan)
-
-
-def _planned_observation(tap: Tap, env_config: EnvConfig, planner: GlobalPlanner) -> np.ndarray:
-    """The observation of the tap's last transition with the planner's local goal as its goal."""
-    last = tap.last
-    assert last is not None, "observation before reset()"
-    pose = last.believed  # odometry when it drifts (domain randomization), as the env's
-    local = planner.update(pose, last.scan, last.time)
-    return build_observation(env_config, last.scan, pose, local[0] - pose.x,
-                             local[1] - pose.y, *tap.command)
-
-
 def driver_backend(name: str, time_step: float) -> Backend:
     """The ``--backend`` for a driver that acts every ``time_step`` s.
 
@@ -223,38 +90,24 @@ def driver_backend(name: str, time_step: float) -> Backend:
     return make_backend(name, {"lockstep_period": time_step} if name == "ros" else None)
 
 
-def make_eval_env(backend: Backend, score: ScoreConfig, planner: PlannerConfig | None,
-                  stack_frame: int, time_step: float = 0.2, *,
+def make_eval_env(backend: Backend, score: ScoreConfig, time_step: float = 0.2, *,
                   success_radius: float | None = None,
-                  domain_randomization: dict[str, Any] | str | None = None,
-                  recovery: RecoveryConfig | None = None
-                  ) -> tuple[gym.Env[np.ndarray, np.ndarray], Tap]:
+                  domain_randomization: dict[str, Any] | str | None = None
+                  ) -> tuple[MotionControlContinuousLaser, Tap]:
     """The env for evaluation: no collision cap, a step cap at the preset's time limit.
 
-    With a ``planner`` config the policy sees the mapless planner's local goal (Experiment 2);
-    with a ``recovery`` rule as well, it sees the final goal until the rule finds the robot
-    stuck, and then DWA on the planner's local goal drives (:class:`Recovery`).
-    ``success_radius`` (m) is where the env ends a run at the goal (None: EnvConfig's 0.5 m;
-    the BARN protocol uses 1 m). ``domain_randomization`` (the env's kwarg: a preset or a dict)
-    perturbs the runs (``evaluate --perturb``); None keeps the perfect simulator.
+    ``time_step`` is the driver's period. ``success_radius`` (m) is where the env ends a run at
+    the goal (None: EnvConfig's 0.5 m; the BARN protocol uses 1 m). ``domain_randomization``
+    (the env's kwarg: a preset or a dict) perturbs the runs (``evaluate --perturb``); None keeps
+    the perfect simulator. The stack that drives it is built on its ``config``.
     """
-    from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
-    from ros_jackal_ext.envs.wrappers import StackFrame
-
     tap = Tap(backend)
     max_step = math.ceil(score.max_time_s / time_step - 1e-9)
     radius: dict[str, Any] = {} if success_radius is None else {"success_radius": success_radius}
     if domain_randomization is not None:
         radius["domain_randomization"] = domain_randomization
-    base = MotionControlContinuousLaser(backend=tap, max_collision=2**31 - 1, max_step=max_step,
-                                        time_step=time_step, task="fixed", **radius)
-    env: gym.Env[np.ndarray, np.ndarray] = base
-    if recovery is not None:
-        env = Recovery(env, tap, base.config, time_step, planner, recovery)
-    elif planner is not None:
-        env = LocalGoal(env, tap, base.config, planner)
-    if stack_frame > 1:
-        env = StackFrame(env, stack_frame)
+    env = MotionControlContinuousLaser(backend=tap, max_collision=2**31 - 1, max_step=max_step,
+                                       time_step=time_step, task="fixed", **radius)
     return env, tap
 
 
@@ -296,13 +149,11 @@ class _StateLog:
                           np.array(self.dynamic) if self.moving else None)
 
 
-def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[np.ndarray],
-             np.ndarray], path: TestPath, run: int, score: ScoreConfig, *, seed: int,
-             success_radius: float, recorder: BagRecorder | None = None,
-             clock_s: float = CLOCK_START_S,
-             until: Callable[[Transition], bool] | None = None
-             ) -> RunRecord:
-    """Drive one path once and measure it (see module docstring for the stop rules).
+def run_path(env: MotionControlContinuousLaser, tap: Tap, stack: NavigationStack,
+             path: TestPath, run: int, score: ScoreConfig, *, seed: int, success_radius: float,
+             recorder: BagRecorder | None = None, clock_s: float = CLOCK_START_S,
+             until: Callable[[Transition], bool] | None = None) -> RunRecord:
+    """Drive one path once with ``stack`` and measure it (module docstring: the stop rules).
 
     ``recorder`` is an open :class:`~ros_jackal_ext.bags.recorder.BagRecorder` or None;
     ``clock_s`` the sim time its stamps start at. ``until`` is one more stop rule, shown every
@@ -314,50 +165,44 @@ def run_path(env: gym.Env[np.ndarray, np.ndarray], tap: Tap, policy: Callable[[n
         options["dynamic_obstacles"] = path.dynamic_obstacles
         if path.seed is not None:
             options["dynamic_seed"] = [path.seed, seed]
-    obs, _ = env.reset(seed=seed, options=options)
+    env.reset(seed=seed, options=options)
     log = _StateLog(recorder, clock_s, tap)
     if recorder is not None:
         recorder.goal(clock_s, *path.goal)
-    assert tap.last is not None
-    log.add(tap.last)
+    last = tap.last
+    assert last is not None
+    stack.reset(last.pose, path.goal)
+    log.add(last)
     if until is not None:
-        until(tap.last)
-    plan_of = _plan_source(env)
+        until(last)
     recorded_plan: np.ndarray | None = None
     total, distance, collisions = 0.0, 0.0, 0
     max_distance = score.max_distance * path.optimal_distance
     while True:
-        plan = plan_of()
+        command = stack.command(last.scan, last.believed, last.time)
+        plan = stack.plan()
         if recorder is not None and plan is not None and len(plan) and plan is not recorded_plan:
             recorder.plan(clock_s + log.times[-1], plan)  # once per replan, like navfn
             recorded_plan = plan
-        obs, reward, terminated, truncated, info = env.step(policy(obs))
-        if recorder is not None:  # what the env sent (clipped to the action box), when it did
+        _, reward, terminated, truncated, info = env.step(np.array(command))
+        if recorder is not None:  # what the env sent, when it did
             recorder.command(clock_s + log.times[-1], *tap.command)
         total += float(reward)
-        last = log.poses[-1]
-        was_collided = log.collided[-1]
-        log.add(tap.last)
-        distance += math.hypot(tap.last.pose.x - last.x, tap.last.pose.y - last.y)
-        collisions += int(tap.last.collided and not was_collided)
+        previous, was_collided = log.poses[-1], log.collided[-1]
+        last = tap.last
+        assert last is not None
+        log.add(last)
+        distance += math.hypot(last.pose.x - previous.x, last.pose.y - previous.y)
+        collisions += int(last.collided and not was_collided)
         if (info["success"] or truncated or terminated or distance > max_distance
-                or collisions > score.max_collisions or (until is not None and until(tap.last))):
+                or collisions > score.max_collisions or (until is not None and until(last))):
             break
+    stack.observe(last.scan, last.believed, last.time)  # the final map and plan include it
     samples = log.samples(path.goal)
-    plan = plan_of()
+    plan = stack.plan()
     return RunRecord(path, run, samples, measure(samples, success_radius), total,
                      np.zeros((0, 2)) if plan is None else plan,
                      {name: np.array(xy) for name, xy in log.tracks.items()})
-
-
-def _plan_source(env: gym.Env[np.ndarray, np.ndarray]) -> Callable[[], np.ndarray | None]:
-    layer: Any = env
-    while isinstance(layer, gym.Wrapper):
-        if isinstance(layer, LocalGoal | Recovery):
-            wrapper = layer
-            return lambda: None if wrapper.planner is None else wrapper.planner.plan
-        layer = layer.env
-    return lambda: None
 
 
 def _body_twist(prev: Pose2D, pose: Pose2D, dt: float) -> tuple[float, float]:
