@@ -144,7 +144,13 @@ def from_dict(cls: type[T], data: Mapping[str, Any], *, where: str | Path | None
         field = f"{prefix}.{missing[0]}" if prefix else missing[0]
         msg = "required key is missing"
         raise ConfigError(msg, where=where, field=field)
-    return cls(**kwargs)
+    try:
+        return cls(**kwargs)
+    except ConfigError as err:  # a __post_init__ check names its class: name the file instead
+        if where is None or err.where != cls.__name__:
+            raise
+        field = f"{prefix}.{err.field}" if prefix and err.field else (err.field or prefix)
+        raise ConfigError(err.message, where=where, field=field or None) from err
 
 
 def to_dict(obj: Any) -> Any:

@@ -32,6 +32,7 @@ class RosJackalExtError(Exception):
     def __init__(self, message: str, *, where: str | Path | None = None, field: str | None = None):
         self.where = where
         self.field = field
+        self.message = message
         super().__init__(format_error(where, field, message))
 
 

@@ -154,7 +154,7 @@ def test_reset_options_pin_the_obstacles_of_an_evaluation_path(room):
     ({"count": 3, "radius": 0}, "dynamic_obstacles.radius", "radius > 0"),
     ({"count": 2.5}, "dynamic_obstacles.count", "an integer"),
     ({"motion": "teleport"}, "dynamic_obstacles.motion", "bounce"),
-    (-1, "dynamic_obstacles", "count >= 0"),
+    (-1, "dynamic_obstacles", "a count in [0, 500]"),
     ("many", "dynamic_obstacles", "a count or a mapping"),
 ])
 def test_bad_values_are_errors_naming_the_key(room, value, field, what):
@@ -163,7 +163,7 @@ def test_bad_values_are_errors_naming_the_key(room, value, field, what):
 
 
 def test_an_impossible_spawn_is_an_error_naming_the_key(room):
-    env = _env(room, dynamic_obstacles={"count": 2, "radius": 7.0})
+    env = _env(room, dynamic_obstacles={"count": 2, "radius": 4.9})
     with pytest.raises(ConfigError, match=r"dynamic_obstacles: expected free space"):
         env.reset(seed=0)
 

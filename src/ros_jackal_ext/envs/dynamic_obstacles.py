@@ -47,6 +47,11 @@ SPAWN_TRIES = 5000
 """Candidate positions per obstacle before the draw is declared impossible."""
 FOREVER_S = 1.0e9
 """The end of a presence window that never closes (s); JSON has no infinity."""
+LIMITS = {"count": 500, "radius": 5.0, "speed": 10.0, "appear_rate": 100.0,
+          "disappear_rate": 100.0}
+"""Largest value of each key: a crowd of 500 walkers, a 10 m disk, 10 m/s (five times the Jackal's
+top speed), a spell of 10 ms. Past these a config is a typo (1e9 obstacles would be drawn, one
+by one, before the first step), so they are refused before any work is done."""
 
 
 @dataclass(frozen=True)
@@ -86,8 +91,8 @@ def parse_dynamic_obstacles(value: Any, where: str = "EnvConfig",
         msg = f"expected a count or a mapping with keys {list(KEYS)}, got {value!r}"
         raise ConfigError(msg, where=where, field=key)
     if isinstance(value, int):
-        if value < 0:
-            msg = f"expected a count >= 0, got {value!r}"
+        if not 0 <= value <= LIMITS["count"]:
+            msg = f"expected a count in [0, {LIMITS['count']}], got {value!r}"
             raise ConfigError(msg, where=where, field=key)
         return DynamicObstaclesSpec(count=(value, value)) if value else None
     if not isinstance(value, Mapping):
@@ -114,6 +119,9 @@ def parse_dynamic_obstacles(value: Any, where: str = "EnvConfig",
                 msg = f"expected a radius > 0 m, got {value[name]!r}"
                 raise ConfigError(msg, where=where, field=field)
             kwargs[name] = (lo, hi)
+        if name in LIMITS and kwargs[name][1] > LIMITS[name]:
+            msg = f"expected at most {LIMITS[name]:g}, got {value[name]!r}"
+            raise ConfigError(msg, where=where, field=field)
     spec = DynamicObstaclesSpec(**{**{k: getattr(default, k) for k in KEYS}, **kwargs})
     return spec if spec.count[1] > 0 else None
 

@@ -30,9 +30,11 @@ class EnvConfig:
     goal_position: tuple[float, float, float] = spec(
         (0.0, 10.0, 0.0), doc="fixed task's goal, relative to init_position (x, y); yaw as given")
     """Upstream's BARN task: (-2, 3, 1.57) -> the world point (-2, 13)."""
-    max_step: int = spec(420, doc="steps before the episode is truncated", low=1)
+    max_step: int = spec(420, doc="steps before the episode is truncated", low=1,
+                         high=1_000_000)
+    """At most a million steps (55 h at 5 Hz): past that a value is a typo, not an episode."""
     time_step: float = spec(0.2, doc="simulated seconds each action is applied (5 Hz)",
-                            low=0.0, low_open=True)
+                            low=1e-3, high=10.0)
     slack_reward: float = spec(0.0, doc="reward added every step")
     failure_reward: float = spec(0.0, doc="reward when an episode ends without success")
     success_reward: float = spec(20.0, doc="reward on reaching the goal")
@@ -51,10 +53,14 @@ class EnvConfig:
     max_collision: int = spec(1, doc="contact events that terminate the episode", low=1)
     laser_clip: float = spec(5.0, doc="ranges beyond this read as this (m)", low=0.0,
                              low_open=True)
-    min_v: float = spec(-1.0, doc="least linear velocity command (m/s)")
-    max_v: float = spec(2.0, doc="greatest linear velocity command (m/s)")
-    min_w: float = spec(-3.14, doc="least angular velocity command (rad/s)")
-    max_w: float = spec(3.14, doc="greatest angular velocity command (rad/s)")
+    min_v: float = spec(-1.0, doc="least linear velocity command (m/s)", low=-10.0, high=10.0)
+    max_v: float = spec(2.0, doc="greatest linear velocity command (m/s)", low=-10.0, high=10.0)
+    """Velocity bounds within 10 m/s and 10 rad/s: five times a Jackal's limits (2 m/s, 4 rad/s
+    in jackal_control's control.yaml), far past any ground robot this env models."""
+    min_w: float = spec(-3.14, doc="least angular velocity command (rad/s)", low=-10.0,
+                        high=10.0)
+    max_w: float = spec(3.14, doc="greatest angular velocity command (rad/s)", low=-10.0,
+                        high=10.0)
     task: str = spec("randomized", doc="start/goal per episode", choices=("randomized", "fixed"))
     """``randomized``: thesis §3.1.1 pair drawn at every reset ("extended"); ``fixed``:
     init_position -> init_position + goal_position every episode ("non-extended")."""

@@ -15,11 +15,13 @@ from pathlib import Path
 from typing import Any
 
 from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
+from ros_jackal_ext.envs.env_config import EnvConfig
+from ros_jackal_ext.envs.registration import ENV_IDS
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.rl_algos.td3 import TD3Config
 
-__all__ = ["ActorsSection", "EnvSection", "RunConfig", "TrainingSection", "check_memory",
-           "check_run", "check_worlds", "load_run_config", "replay_bytes"]
+__all__ = ["ActorsSection", "EnvSection", "RunConfig", "TrainingSection", "check_env_kwargs",
+           "check_memory", "check_run", "check_worlds", "load_run_config", "replay_bytes"]
 
 DEFAULT_ENV_ID = "ros_jackal_ext/MotionControlContinuousLaser-v0"
 
@@ -199,9 +201,26 @@ def check_memory(config: RunConfig, *, where: str | Path, total: int | None = No
 
 
 def check_run(config: RunConfig, *, where: str | Path) -> None:
-    """Everything a learner checks before any process starts: worlds and memory."""
+    """Everything a learner checks before any process starts: env keys, worlds and memory."""
+    check_env_kwargs(config, where=where)
     check_worlds(config, where=where)
     check_memory(config, where=where)
+
+
+ENV_OPTIONS = ("render_mode", "backend", "ros_options")
+"""Keyword arguments of the project's env that are not EnvConfig keys."""
+
+
+def check_env_kwargs(config: RunConfig, *, where: str | Path) -> None:
+    """``env.kwargs`` of the project's own env ids against EnvConfig, naming the file and key.
+
+    Without this a typo or an absurd value (``max_step: 1e11``) surfaced only inside each
+    actor, after ``train`` had started its processes.
+    """
+    if config.env.env_id not in ENV_IDS:
+        return
+    kwargs = {k: v for k, v in config.env.kwargs.items() if k not in ENV_OPTIONS}
+    from_dict(EnvConfig, kwargs, where=where, prefix="env.kwargs")
 
 
 BASE_KEY = "base"
