@@ -90,8 +90,11 @@ def test_recorder_refuses_to_overwrite_and_renames_on_close(tmp_path):
         BagRecorder(path).open()
 
 
-def _gazebo_style_bag(path):
-    """What `rosbag record` of Gazebo gives: 50 Hz odometry, /collision only `true` at 1 kHz."""
+def _gazebo_style_bag(path, nan_at=None):
+    """What `rosbag record` of Gazebo gives: 50 Hz odometry, /collision only `true` at 1 kHz.
+
+    ``nan_at``: the odometry message whose x is NaN (a broken localisation), if any.
+    """
     store = typestore()
     t = store.types
     with Writer(path) as writer:
@@ -102,7 +105,8 @@ def _gazebo_style_bag(path):
             ns = 10_000_000_000 + k * 20_000_000
             header = t["std_msgs/msg/Header"](k, t["builtin_interfaces/msg/Time"](
                 ns // 10**9, ns % 10**9), "odom")
-            pose = t["geometry_msgs/msg/Pose"](t["geometry_msgs/msg/Point"](k * 0.02, 0.0, 0.0),
+            x = float("nan") if k == nan_at else k * 0.02
+            pose = t["geometry_msgs/msg/Pose"](t["geometry_msgs/msg/Point"](x, 0.0, 0.0),
                                                t["geometry_msgs/msg/Quaternion"](0, 0, 0, 1))
             twist = t["geometry_msgs/msg/Twist"](t["geometry_msgs/msg/Vector3"](1, 0, 0),
                                                  t["geometry_msgs/msg/Vector3"](0, 0, 0))
@@ -129,6 +133,17 @@ def test_reads_a_gazebo_style_recording(tmp_path):
     assert m.reached
     assert m.time_s == pytest.approx(4.52)  # first sample within 0.5 m: x = 4.52
     assert m.distance == pytest.approx(4.52)
+
+
+def test_a_nan_pose_is_an_error_naming_the_bag_and_the_message(tmp_path):
+    bag = tmp_path / "nan.bag"
+    _gazebo_style_bag(bag, nan_at=7)
+    with pytest.raises(ConfigError, match=r"nan.bag: /odometry/filtered: expected finite poses, "
+                                          r"got \[nan, 0.0, 0.0\] in odometry message 7"):
+        read_bag(bag, goal=(5.0, 0.0))
+    _gazebo_style_bag(tmp_path / "ok.bag")
+    with pytest.raises(ConfigError, match=r"ok.bag: /move_base_simple/goal: expected a finite"):
+        read_bag(tmp_path / "ok.bag", goal=(float("inf"), 0.0))
 
 
 def test_unreadable_bag_is_named(tmp_path):

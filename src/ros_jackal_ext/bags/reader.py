@@ -127,6 +127,14 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     collided = _collided(stamps, np.array(hits, dtype=np.int64))
     times = (stamps - stamps[0]) * 1e-9
     dynamic = None if tracks is None else _latest(stamps, kinds)
+    if not np.isfinite(samples).all():
+        bad = int(np.flatnonzero(~np.isfinite(samples).all(axis=1))[0])
+        problem = (f"expected finite poses, got {samples[bad, 1:].tolist()} in odometry message "
+                   f"{bad} (stamp {int(samples[bad, 0])} ns)")
+        raise ConfigError(problem, where=file, field=ros_names.ODOM)
+    if not all(np.isfinite(g) for g in goal):
+        problem = f"expected a finite goal, got {list(goal)}"
+        raise ConfigError(problem, where=file, field=ros_names.GOAL)
     poses = samples[:, 1:4]
     shift = _odom_origin(int(stamps[0]), poses[0], robot)
     poses[:, :2] += shift
