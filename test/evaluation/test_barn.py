@@ -178,7 +178,8 @@ def test_ids_take_ranges_and_singles():
     assert parse_ids("3,1-3") == (1, 2, 3)  # sorted, once each
 
 
-@pytest.mark.parametrize("text", ["", "a", "5-3", "1,,2", "-1", "2-", "1.5"])
+@pytest.mark.parametrize("text", ["", "a", "5-3", "1,,2", "-1", "2-", "1.5", "\u0661",
+                                  "0-999999999", "10000"])
 def test_bad_ids_are_errors_naming_the_option(text):
     with pytest.raises(ConfigError, match="--ids"):
         parse_ids(text)
@@ -324,6 +325,47 @@ def test_resume_continues_without_duplicates_and_summary_only_when_complete(tmp_
     fresh = tmp_path / "fresh"
     run_barn(BarnSettings(str(tiny_policy), folder, fresh), log=lambda _: None)
     assert (out / "results.csv").read_bytes() == (fresh / "results.csv").read_bytes()
+
+
+def test_resume_refuses_a_model_file_overwritten_between_runs(tmp_path, random_policy):
+    folder = barn_folder(tmp_path / "b", ids=(0, 1))
+    model, out = tmp_path / "model.safetensors", tmp_path / "out"
+    model.write_bytes(random_policy(seed=1).read_bytes())
+
+    def stop_after_first(line):
+        raise SweepKilledError(line)
+
+    with pytest.raises(SweepKilledError):
+        run_barn(BarnSettings(str(model), folder, out), log=stop_after_first)
+    model.write_bytes(random_policy(seed=2).read_bytes())  # same path, other weights
+    with pytest.raises(ConfigError, match=r"runs.jsonl: --resume: .*model_sha256"):
+        run_barn(BarnSettings(str(model), folder, out, resume=True))
+    model.write_bytes(random_policy(seed=1).read_bytes())  # the original content resumes
+    summary = run_barn(BarnSettings(str(model), folder, out, resume=True), log=lambda _: None)
+    assert summary["runs"] == 2
+
+
+@pytest.mark.parametrize("bad", ["[1, 2]", '{"world_idx": 1, "run": 0}', "{not json",
+                                 '{"world_idx": "1", "run": 0, "start": [], "times": [], '
+                                 '"poses": [], "collided": [], "return": 0, "plan": []}'])
+def test_a_journal_line_that_is_no_run_is_dropped_with_a_warning_and_redone(tmp_path,
+                                                                             tiny_policy, bad):
+    folder = barn_folder(tmp_path / "b", ids=(0, 1))
+    out = tmp_path / "out"
+
+    def stop_after_first(line):
+        raise SweepKilledError(line)
+
+    with pytest.raises(SweepKilledError):
+        run_barn(BarnSettings(str(tiny_policy), folder, out), log=stop_after_first)
+    with (out / JOURNAL).open("a") as handle:
+        handle.write(bad + "\n")
+    lines = []
+    summary = run_barn(BarnSettings(str(tiny_policy), folder, out, resume=True),
+                       log=lines.append)
+    assert any(line.startswith(f"{out / JOURNAL}: ") and "dropped" in line for line in lines)
+    assert summary["runs"] == 2
+    assert [(e["world_idx"], e["run"]) for e in journal_runs(out)] == [(0, 0), (1, 0)]
 
 
 def test_result_directory_columns_summary_and_compare(tmp_path, tiny_policy, capsys):

@@ -114,6 +114,11 @@ class BarnWorld:
         return f"world_{self.idx}"
 
 
+MAX_ID = 9999
+"""Largest world id ``--ids`` takes: BARN has 300 worlds, DynaBARN 60; a range to 999999999 would
+build a billion-element set before any file is looked at."""
+
+
 def parse_ids(text: str) -> tuple[int, ...]:
     """``--ids``: comma-separated inclusive ranges and single ids, e.g. ``0-49,60,70-79``.
 
@@ -125,7 +130,7 @@ def parse_ids(text: str) -> tuple[int, ...]:
     ids: set[int] = set()
     for part in text.split(","):
         item = part.strip()
-        match = re.fullmatch(r"(\d+)(?:\s*-\s*(\d+))?", item)
+        match = re.fullmatch(r"([0-9]+)(?:\s*-\s*([0-9]+))?", item, flags=re.ASCII)
         if match is None:
             msg = (f"expected comma-separated ids and inclusive ranges such as 0-49,60, "
                    f"got {item!r} in {text!r}")
@@ -134,6 +139,9 @@ def parse_ids(text: str) -> tuple[int, ...]:
         high = int(match.group(2)) if match.group(2) is not None else low
         if high < low:
             msg = f"expected a range low-high with low <= high, got {item!r}"
+            raise ConfigError(msg, where="barn", field="--ids")
+        if high > MAX_ID:
+            msg = f"expected ids in [0, {MAX_ID}], got {item!r}"
             raise ConfigError(msg, where="barn", field="--ids")
         ids.update(range(low, high + 1))
     return tuple(sorted(ids))
@@ -388,31 +396,78 @@ class BarnSettings:
 
 
 def _journal_header(settings: BarnSettings, worlds: Sequence[BarnWorld]) -> dict[str, Any]:
-    """What a resumed sweep must match: everything that changes a run's result."""
-    return {"barn": 1, "model": str(settings.model), "worlds": str(settings.worlds.resolve()),
+    """What a resumed sweep must match: everything that changes a run's result.
+
+    The model is recorded by content (``model_sha256``), not only by path: a file overwritten
+    between two runs of a sweep would otherwise give a resumed sweep of two models.
+    """
+    from ros_jackal_ext.navigation.dwa import driver_sha256
+
+    return {"barn": 1, "model": str(settings.model),
+            "model_sha256": driver_sha256(settings.model),
+            "worlds": str(settings.worlds.resolve()),
             "ids": [w.idx for w in worlds], "runs": settings.runs, "seed": settings.seed,
             "planner": settings.planner, "backend": settings.backend,
             **({} if settings.lookahead is None else {"lookahead": settings.lookahead})}
 
 
-def _read_journal(file: Path) -> tuple[dict[str, Any], list[dict[str, Any]]]:
-    """Header and run entries; a torn last line (an interrupted append) is dropped."""
+ENTRY_LISTS = ("start", "times", "poses", "collided", "plan")
+"""Keys of a journal entry that hold lists (with ``world_idx``, ``run`` and ``return``)."""
+
+
+def _entry_problem(entry: Any) -> str | None:
+    """Why a journal line cannot be a run (so it is redone), or None if it can."""
+    if not isinstance(entry, dict):
+        return f"expected a JSON object, got {type(entry).__name__}"
+    missing = [k for k in ("world_idx", "run", "return", *ENTRY_LISTS) if k not in entry]
+    if missing:
+        return f"expected the keys {missing}, got none"
+    if not all(isinstance(entry[k], int) and not isinstance(entry[k], bool)
+               for k in ("world_idx", "run")):
+        return "expected integer world_idx and run"
+    if not all(isinstance(entry[k], list) for k in ENTRY_LISTS):
+        return f"expected lists for {list(ENTRY_LISTS)}"
+    if not isinstance(entry["return"], int | float) or isinstance(entry["return"], bool):
+        return "expected a number for return"
+    n = len(entry["times"])
+    if n < 1 or len(entry["poses"]) != n or len(entry["collided"]) != n:
+        return f"expected as many poses and contacts as times (>= 1), got {n} times"
+    return None
+
+
+def _read_journal(file: Path, warn: Callable[[str], None]
+                  ) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """Header and run entries.
+
+    A torn last line (an interrupted append) is dropped, and so is any line that is no run
+    (bad JSON, a missing key, a wrong type, too few samples), with a warning naming the file and
+    line: its run is done again, instead of failing every resume the same way.
+    """
     lines = file.read_text(encoding="utf-8").split("\n")
     complete, torn = lines[:-1], lines[-1]  # a complete file ends with "\n"
-    entries = []
+    entries: list[Any] = []
     for k, line in enumerate(complete):
         try:
             entries.append(json.loads(line))
         except json.JSONDecodeError as err:
-            msg = f"expected one JSON object per line, got a bad line {k + 1} ({err})"
-            raise ConfigError(msg, where=file) from err
+            if k == 0:
+                msg = f"expected a BARN sweep journal header on line 1, got bad JSON ({err})"
+                raise ConfigError(msg, where=file) from err
+            warn(f"{file}: line {k + 1}: dropped (bad JSON: {err}); its run is done again")
     if torn.strip():
         with contextlib.suppress(json.JSONDecodeError):  # complete but unterminated: keep it
             entries.append(json.loads(torn))
-    if not entries or entries[0].get("barn") != 1:
+    if not entries or not isinstance(entries[0], dict) or entries[0].get("barn") != 1:
         msg = "expected a BARN sweep journal (header line first), got none"
         raise ConfigError(msg, where=file)
-    return entries[0], entries[1:]
+    runs = []
+    for k, entry in enumerate(entries[1:], start=2):
+        problem = _entry_problem(entry)
+        if problem is None:
+            runs.append(entry)
+        else:
+            warn(f"{file}: entry {k}: dropped ({problem}); its run is done again")
+    return entries[0], runs
 
 
 def _write_lines(file: Path, entries: Sequence[dict[str, Any]]) -> None:
@@ -429,7 +484,8 @@ def _append(file: Path, entry: dict[str, Any]) -> None:
         os.fsync(handle.fileno())
 
 
-def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld]
+def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld],
+                  warn: Callable[[str], None]
                   ) -> tuple[Path, dict[tuple[int, int], dict[str, Any]]]:
     """Start or continue OUT/runs.jsonl; returns it and the runs already in it.
 
@@ -444,7 +500,7 @@ def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld]
             msg = (f"expected a new result directory or --resume, got one holding a BARN "
                    f"sweep ({file})")
             raise ConfigError(msg, where=out, field="--out")
-        old, entries = _read_journal(file)
+        old, entries = _read_journal(file, warn)
         if old != header:
             diff = {k: old.get(k) for k in header if old.get(k) != header[k]}
             msg = (f"expected the interrupted sweep's settings, got other ones: it had "
@@ -535,7 +591,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     ids = parse_ids(settings.ids) if settings.ids is not None else None
     worlds = load_barn_worlds(settings.worlds, ids)
     policy = load_driver(settings.model)  # a bad model fails before OUT is touched
-    journal, done = _open_journal(settings, worlds)
+    journal, done = _open_journal(settings, worlds, log)
     todo = [(w, run) for w in worlds for run in range(settings.runs) if (w.idx, run) not in done]
     if settings.record_bags is not None:  # fail before driving, not after the first worlds
         for w, run in todo:

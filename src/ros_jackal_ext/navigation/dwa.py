@@ -22,6 +22,7 @@ with.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,6 +33,8 @@ import numpy as np
 from ros_jackal_ext.config import spec
 from ros_jackal_ext.envs.observation import GOAL_SCALE, NUM_BEAMS
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.files import require_regular_file
+from ros_jackal_ext.paths import resolve_model
 from ros_jackal_ext.rl_algos.nets import NetSizes
 from ros_jackal_ext.rl_algos.serialize import Policy, load_policy
 from ros_jackal_ext.sim.collision import footprint_gap
@@ -39,7 +42,7 @@ from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
 
 __all__ = ["DWA_NAME", "SHIELD_SUFFIX", "Driver", "DwaConfig", "DwaPolicy", "ShieldedPolicy",
-           "load_driver"]
+           "driver_sha256", "load_driver"]
 
 
 class Driver(Protocol):
@@ -253,3 +256,16 @@ def load_driver(model: str | Path) -> DwaPolicy | Policy | ShieldedPolicy:
     if name.endswith(SHIELD_SUFFIX):
         return ShieldedPolicy(load_policy(name.removesuffix(SHIELD_SUFFIX)))
     return load_policy(model)
+
+
+def driver_sha256(model: str | Path) -> str | None:
+    """SHA-256 of the weights a ``--model`` value drives with; None for ``dwa`` (no weights).
+
+    What a resumable sweep records: a path names a file whose content can change between two
+    runs, so only the content says whether a resumed sweep still evaluates the same model.
+    """
+    name = str(model)
+    if name == DWA_NAME:
+        return None
+    file = require_regular_file(resolve_model(name.removesuffix(SHIELD_SUFFIX)))
+    return hashlib.sha256(file.read_bytes()).hexdigest()
