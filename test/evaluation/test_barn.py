@@ -257,6 +257,42 @@ def test_a_malformed_path_file_is_named(tmp_path, tiny_policy):
         run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out"))
 
 
+def _huge_header(path):
+    path.write_bytes(b"\x93NUMPY\x01\x00\x76\x00{'descr': '<f8', 'fortran_order': False, "
+                     b"'shape': (1000000000000, 2), }" + b" " * 40 + b"\n")
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize(("write", "expected"), [
+    (lambda p: p.write_bytes(b""), "expected a .npy array"),
+    (_huge_header, "expected a .npy array"),
+    (lambda p: np.save(p, np.array([[1.0, 2.0], [np.nan, 3.0]])), r"row 1"),
+    (lambda p: np.save(p, np.array([[1.0, np.inf]])), r"row 0"),
+    (lambda p: np.save(p, np.array([[1e12, 2.0]])), r"within \+-1000"),
+    (lambda p: np.save(p, np.array([[1 + 2j, 2.0]])), r"real numbers, got complex128"),
+    (lambda p: np.save(p, np.array([[{}, 1]], dtype=object), allow_pickle=True),
+     "expected a .npy array"),
+    (lambda p: os.mkfifo(p), "expected a regular file, got a FIFO"),
+])
+def test_a_bad_path_file_is_one_error_naming_it(tmp_path, tiny_policy, write, expected):
+    folder = barn_folder(tmp_path / "b")
+    path = folder / "path_files" / "path_0.npy"
+    path.unlink()
+    write(path)
+    with pytest.raises(ConfigError, match=rf"path_0\.npy: .*{expected}"):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / "out"))
+    assert not (tmp_path / "out").exists()  # nothing written before the inputs are checked
+
+
+@pytest.mark.parametrize("make", ["file", "under_file"])
+def test_an_out_that_cannot_be_a_folder_is_one_error(tmp_path, tiny_policy, make):
+    folder = barn_folder(tmp_path / "b")
+    (tmp_path / "taken").write_text("x")
+    out = tmp_path / "taken" if make == "file" else tmp_path / "taken" / "sub"
+    with pytest.raises(ConfigError, match=r"--out: expected a folder that can be created"):
+        run_barn(BarnSettings(str(tiny_policy), folder, out))
+
+
 # -- the sweep -----------------------------------------------------------------------------------
 
 def journal_runs(out):

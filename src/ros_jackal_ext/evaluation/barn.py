@@ -147,6 +147,49 @@ def parse_ids(text: str) -> tuple[int, ...]:
     return tuple(sorted(ids))
 
 
+MAX_PATH_FILE_BYTES = 1 << 20
+"""A BARN path file holds a few hundred cells (kilobytes); a megabyte is not one of them."""
+MAX_CELL = 1000
+"""Largest |grid cell| index of a path: BARN's grids are 30 x 30 cells."""
+
+
+def read_path_cells(path_file: Path, idx: int) -> np.ndarray:
+    """World ``idx``'s reference path, grid cells [N > 0, 2] of finite real numbers.
+
+    Read as bytes first (regular files only, at most :data:`MAX_PATH_FILE_BYTES`), so that a
+    FIFO, a huge header or a pickled object is an error naming the file, never a hang or code.
+
+    Raises:
+        ConfigError: missing, not a regular file, too big, not a .npy array, or cells that are
+            not finite real numbers within :data:`MAX_CELL`.
+    """
+    import io
+
+    from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
+
+    try:
+        data = read_regular_bytes(path_file, limit=MAX_PATH_FILE_BYTES)
+        cells = np.load(io.BytesIO(data), allow_pickle=False)
+    except FileNotFoundError as err:
+        msg = f"expected the reference path of world {idx}, got no such file"
+        raise ConfigError(msg, where=path_file, field="--worlds") from err
+    except NotRegularFileError as err:
+        raise ConfigError(str(err).removeprefix(f"{path_file}: "), where=path_file) from err
+    except (OSError, ValueError, EOFError) as err:
+        msg = f"expected a .npy array of grid cells ({str(err).splitlines()[0][:200]})"
+        raise ConfigError(msg, where=path_file) from err
+    real = np.issubdtype(cells.dtype, np.integer) or np.issubdtype(cells.dtype, np.floating)
+    if cells.ndim != 2 or cells.shape[1] != 2 or len(cells) == 0 or not real:
+        msg = f"expected grid cells [N > 0, 2] of real numbers, got {cells.dtype} {cells.shape}"
+        raise ConfigError(msg, where=path_file, field="shape")
+    bad = ~np.isfinite(cells) | (np.abs(cells) > MAX_CELL)
+    if bad.any():
+        row = int(np.flatnonzero(bad.any(axis=1))[0])
+        msg = f"expected finite cells within +-{MAX_CELL}, got {cells[row].tolist()} in row {row}"
+        raise ConfigError(msg, where=path_file, field="cells")
+    return cells
+
+
 def load_barn_worlds(directory: Path, ids: Sequence[int] | None) -> list[BarnWorld]:
     """Check and load ``world_<i>.world`` and ``path_files/path_<i>.npy`` of every id.
 
@@ -179,18 +222,7 @@ def load_barn_worlds(directory: Path, ids: Sequence[int] | None) -> list[BarnWor
             msg = f"expected id {idx} in the folder (ids there: {span}), got no such file"
             raise ConfigError(msg, where=world, field="--ids")
         path_file = folder / "path_files" / f"path_{idx}.npy"
-        if not path_file.is_file():
-            msg = f"expected the reference path of world {idx}, got no such file"
-            raise ConfigError(msg, where=path_file, field="--worlds")
-        try:
-            cells = np.load(path_file, allow_pickle=False)
-        except (OSError, ValueError) as err:
-            msg = f"expected a .npy array of grid cells ({err})"
-            raise ConfigError(msg, where=path_file) from err
-        if cells.ndim != 2 or cells.shape[1] != 2 or len(cells) == 0 or not np.issubdtype(
-                cells.dtype, np.number):
-            msg = f"expected grid cells [N > 0, 2], got {cells.dtype} {cells.shape}"
-            raise ConfigError(msg, where=path_file, field="shape")
+        cells = read_path_cells(path_file, idx)
         load_world(world)  # a world that fails to load fails here, named, before any run
         worlds.append(BarnWorld(idx, world.resolve(), path_file.resolve(),
                                 reference_path(cells), optimal_length(cells)))
@@ -514,8 +546,12 @@ def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld],
                 done.setdefault(key, entry)
         _write_lines(file, [old, *done.values()])  # drops a torn line before appending
         return file, done
-    out.mkdir(parents=True, exist_ok=True)
-    _write_lines(file, [header])
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        _write_lines(file, [header])
+    except OSError as err:  # OUT is a file, lies under a file, or cannot be written
+        msg = f"expected a folder that can be created and written, got {err.strerror or err}"
+        raise ConfigError(msg, where=out, field="--out") from err
     (out / "summary.json").unlink(missing_ok=True)  # a new sweep has no summary until done
     return file, {}
 
