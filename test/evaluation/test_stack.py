@@ -23,6 +23,7 @@ from ros_jackal_ext.evaluation.barn import (
     run_barn,
     start_pose,
 )
+from ros_jackal_ext.evaluation.results import read_result_dir
 from ros_jackal_ext.evaluation.runner import Tap
 from ros_jackal_ext.navigation.dwa import load_driver
 from ros_jackal_ext.navigation.planner import PlannerConfig
@@ -104,14 +105,17 @@ def test_a_recovery_needs_a_planner():
 def test_driven_by_hand_it_reproduces_barn_on_five_challenge_worlds(tmp_path):
     """barn+dwa --planner recovery: the stack stepped by hand over the in-process backend.
 
-    World 62 is one the recovery takes over (and times out on); the others the shielded policy
-    drives to the goal. Every pose of every run equals the sweep's.
+    On worlds 66, 85 and 99 the shielded policy gets stuck and the recovery takes it to the
+    goal; on 63 and 65 the policy drives all the way. Every pose of every run and every outcome
+    equals the sweep's.
     """
-    ids = (60, 61, 62, 63, 64)
-    run_barn(BarnSettings("barn+dwa", BARN_CHALLENGE, tmp_path / "out", ids="60-64",
+    ids = (63, 65, 66, 85, 99)
+    out = tmp_path / "out"
+    run_barn(BarnSettings("barn+dwa", BARN_CHALLENGE, out, ids="63,65,66,85,99",
                           planner="recovery"), log=lambda _: None)
-    lines = (tmp_path / "out" / "runs.jsonl").read_text().splitlines()[1:]
+    lines = (out / "runs.jsonl").read_text().splitlines()[1:]
     swept = {entry["world_idx"]: entry for entry in map(json.loads, lines)}
+    outcomes = {int(row["world_idx"]): row["status"] for row in read_result_dir(out).rows}
     driver = load_driver("barn+dwa")
     stack = NavigationStack(driver, EnvConfig(), *planner_mode("recovery", None, "test"))
     backend = SimBackend()
@@ -131,7 +135,6 @@ def test_driven_by_hand_it_reproduces_barn_on_five_challenge_worlds(tmp_path):
                 break
         np.testing.assert_array_equal(np.array(poses), np.array(swept[world.idx]["poses"]))
         modes[world.idx], statuses[world.idx] = stack.mode, clock.status
-    assert modes[62] == RECOVERY
-    assert statuses == {60: "succeeded", 61: "succeeded", 62: "timeout", 63: "succeeded",
-                        64: "succeeded"}
+    assert statuses == outcomes
+    assert modes == {63: DRIVER, 65: DRIVER, 66: RECOVERY, 85: RECOVERY, 99: RECOVERY}
     backend.close()
