@@ -218,7 +218,11 @@ def test_a_recovery_sweep_records_its_planner_and_resumes_only_with_it(tmp_path)
     assert summary["runs"] == 2
     meta = json.loads((out / "meta.json").read_text())
     assert (meta["planner"], meta["lookahead"], meta["label"]) == ("recovery", 2.0,
-                                                                  "BARN + recovery")
+                                                                  "dwa + recovery")
+    default = tmp_path / "default"  # the lookahead a run used, never None
+    run_barn(BarnSettings("dwa", folder, default, planner="global", ids="0"), log=lambda _: None)
+    assert json.loads((default / "meta.json").read_text())["lookahead"] == 1.0
+    assert "run.py's clock" in (default / "results.md").read_text()
     header = json.loads((out / JOURNAL).read_text().splitlines()[0])
     assert (header["planner"], header["lookahead"]) == ("recovery", 2.0)
     for planner, lookahead in (("global", 2.0), ("recovery", None)):

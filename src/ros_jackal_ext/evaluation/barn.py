@@ -385,6 +385,8 @@ def barn_markdown(rows: Sequence[dict[str, str]], summary: dict[str, Any]) -> st
     """results.md's BARN part: the five averages with the CI, and one line per world."""
     low, high = summary["success_ci95"]
     lines = ["## BARN Challenge protocol (run.py / report_test.py)", "",
+             "Times here run from the robot's first motion to the goal, as run.py's clock does; "
+             "the thesis tables above count from the reset.", "",
              "| Avg Time (s) | Avg Metric | Avg Success (95 % CI) | Avg Collision | Avg Timeout "
              "| Runs |", "|---:|---:|---:|---:|---:|---:|",
              f"| {summary['avg_time']:.4f} | {summary['avg_metric']:.4f} | "
@@ -682,6 +684,9 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
     from ros_jackal_ext.evaluation.path_sets import PathSet, format_paths
     from ros_jackal_ext.evaluation.results import FIGURE_RUNS, write_result_dir
     from ros_jackal_ext.evaluation.score import preset
+    from ros_jackal_ext.navigation.stack import planner_mode
+
+    planner, _ = planner_mode(settings.planner, settings.lookahead, "barn")
 
     records, extra, described = [], [], []
     for w in worlds:
@@ -704,12 +709,14 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
     listing = out / "paths.yaml"  # compare redraws the worlds from it
     path_set = PathSet(tuple(_test_path(w) for w in worlds), "")
     atomic_write_text(listing, format_paths(path_set, "BARN worlds of this sweep (barn)."))
-    label = settings.label or {"global": "BARN + planner",
-                               "recovery": "BARN + recovery"}.get(settings.planner, "BARN")
+    name = Path(settings.model).name.removesuffix(".safetensors")
+    label = settings.label or (name if settings.planner == "none" else
+                               f"{name} + {settings.planner}")
     meta = {"paths": str(listing.resolve()), "model": str(settings.model),
             "worlds": str(settings.worlds.resolve()), "ids": settings.ids or "all",
             "runs": settings.runs, "seed": settings.seed, "planner": settings.planner,
-            "lookahead": settings.lookahead, "backend": settings.backend, "protocol": "barn",
+            **({} if planner is None else {"lookahead": planner.lookahead}),
+            "backend": settings.backend, "protocol": "barn",
             "preset": ROW_PRESET, "label": label, "source": "live"}
     rows = [dict(r) for r in write_result_dir(
         records, out, paths=PathSet(tuple(described), ""), score=preset(ROW_PRESET), meta=meta,

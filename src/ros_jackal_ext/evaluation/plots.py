@@ -76,11 +76,12 @@ def plot_path(out: str | Path, world: World, path: TestPath, optimal: np.ndarray
 
     ``tracks``: moving obstacle name -> its (x, y) over a run, drawn dotted (issue 15).
     """
-    fig, ax = plt.subplots(figsize=(7.5, 7.5))
+    fig, ax = plt.subplots(figsize=(9.0, 7.5))
     if tracks:
         draw_dynamic(ax, (), dict(tracks))
     _draw(ax, world, path, optimal, {label: traces})
-    ax.legend(loc="upper left", fontsize=7, framealpha=0.85)
+    # outside the axes: inside, it covered whatever lay in its corner (BARN's goal star)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=7)
     fig.tight_layout()
     _save(fig, out)
 
