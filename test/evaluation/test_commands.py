@@ -80,3 +80,28 @@ def test_evaluate_refuses_to_overwrite_bags(tmp_path, tiny_policy):
     with pytest.raises(ConfigError, match=r"a-run0.bag: --record-bags: refusing to overwrite"):
         run(["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--record-bags",
              str(tmp_path / "bags"), "--out", str(tmp_path / "out")])
+
+
+def test_evaluate_refuses_a_used_out_and_force_replaces_only_a_result(tmp_path, tiny_policy):
+    from ros_jackal_ext.errors import ConfigError
+
+    paths = tmp_path / "paths.yaml"
+    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
+                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    out = tmp_path / "live"
+    argv = ["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--out", str(out)]
+    assert run(argv) == 0
+    (out / "stale.png").write_bytes(b"an old figure")
+    with pytest.raises(ConfigError, match=r"live: --out: expected a new or empty folder, got one "
+                                          r"holding an earlier result; .* --force"):
+        run(argv)
+    assert run([*argv, "--force"]) == 0
+    assert not (out / "stale.png").exists()  # replaced, not mixed
+    assert (out / "results.csv").is_file()
+    other = tmp_path / "notes"
+    other.mkdir()
+    (other / "thesis.tex").write_text("mine")
+    for extra in ([], ["--force"]):  # a folder that is no result of ours is never deleted
+        with pytest.raises(ConfigError, match=r"notes: --(out|force): expected"):
+            run([*argv[:-1], str(other), *extra])
+    assert (other / "thesis.tex").read_text() == "mine"

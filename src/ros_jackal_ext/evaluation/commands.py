@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.result_dir import FORCE_HELP, claim_result_dir
 
 __all__ = ["add_parser"]
 
@@ -48,7 +49,8 @@ def add_parser(subparsers: Any) -> None:
                    help="sim-to-real imperfections: a preset (none, mild, realistic, harsh) "
                    "and/or KEY=VALUE over its dotted keys, e.g. lidar.dropout=0.05 "
                    "actuation.latency=0,2 (a range)")
-    p.add_argument("--out", type=Path, required=True, help="result directory")
+    p.add_argument("--out", type=Path, required=True, help="result directory (new or empty)")
+    p.add_argument("--force", action="store_true", help=FORCE_HELP)
     p.set_defaults(func=_evaluate)
 
     p = subparsers.add_parser("compare", help="side-by-side tables and figure of result dirs")
@@ -59,7 +61,8 @@ def add_parser(subparsers: Any) -> None:
 
     p = subparsers.add_parser("analyze", help="recompute metrics from ROS 1 bags")
     p.add_argument("bags", nargs="+", type=Path, help="bag files")
-    p.add_argument("--out", type=Path, required=True, help="result directory")
+    p.add_argument("--out", type=Path, required=True, help="result directory (new or empty)")
+    p.add_argument("--force", action="store_true", help=FORCE_HELP)
     p.add_argument("--paths", type=Path, default=None,
                    help="path file the bags ran (bags named <path>-run<k>.bag)")
     p.add_argument("--world", default=None, help="world of bags not in --paths")
@@ -105,6 +108,7 @@ def _evaluate(args: argparse.Namespace) -> int:
     if args.runs < 1:
         msg = f"expected an integer >= 1, got {args.runs}"
         raise ConfigError(msg, where="evaluate", field="--runs")
+    claim_result_dir(args.out, force=args.force, command="evaluate")
     records = evaluate(EvalSettings(args.model, args.paths, args.out, args.planner, args.preset,
                                     args.runs, args.seed, args.record_bags, args.backend,
                                     args.label, args.lookahead, tuple(args.perturb)))
@@ -123,6 +127,7 @@ def _compare(args: argparse.Namespace) -> int:
 def _analyze(args: argparse.Namespace) -> int:
     from ros_jackal_ext.evaluation.evaluate import analyze_bags
 
+    claim_result_dir(args.out, force=args.force, command="analyze")
     rows = analyze_bags(args.bags, args.out, paths_file=args.paths, preset_name=args.preset,
                         world=args.world, goal=tuple(args.goal) if args.goal else None,
                         success_radius=args.success_radius)

@@ -43,6 +43,7 @@ import numpy as np
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import load_paths
+from ros_jackal_ext.evaluation.result_dir import FORCE_HELP, claim_result_dir
 from ros_jackal_ext.evaluation.results import Row, result_row, write_result_dir
 from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval
@@ -486,11 +487,13 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
     p.add_argument("--backend", default="sim", choices=("sim", "ros"),
                    help="sim: in-process (default); ros: through a sim node")
-    p.add_argument("--out", type=Path, required=True, help="output directory")
+    p.add_argument("--out", type=Path, required=True, help="output directory (new or empty)")
+    p.add_argument("--force", action="store_true", help=FORCE_HELP)
     p.set_defaults(func=_robustness)
 
 
 def _robustness(args: argparse.Namespace) -> int:
+    claim_result_dir(args.out, force=args.force, command="robustness")
     settings = RobustnessSettings(
         tuple(args.model), args.paths, args.out, parse_levels(args.levels, args.quick),
         tuple(args.presets), args.runs, args.seed, args.preset, args.backend,
