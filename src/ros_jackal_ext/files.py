@@ -8,7 +8,9 @@ Every reader of a file that a user or another process chose goes through this mo
   the path itself (``evaluate --model``, ``analyze BAG``);
 * :func:`read_regular_bytes` opens with ``O_NONBLOCK`` (a FIFO opens at once instead of waiting
   for a writer) and optionally ``O_NOFOLLOW``, then checks the *open* descriptor with ``fstat``,
-  so a file swapped for a FIFO between a check and the open is still refused.
+  so a file swapped for a FIFO between a check and the open is still refused;
+* :func:`open_regular_for_update` does the same for a file kept open for writing (the buffer
+  directory's lock files), and never follows a symlink.
 """
 
 from __future__ import annotations
@@ -20,8 +22,8 @@ from pathlib import Path
 
 from ros_jackal_ext.errors import ConfigError, RosJackalExtError
 
-__all__ = ["NotRegularFileError", "file_kind", "open_regular", "read_regular_bytes",
-           "require_regular_file"]
+__all__ = ["NotRegularFileError", "file_kind", "open_regular", "open_regular_for_update",
+           "read_regular_bytes", "require_regular_file"]
 
 
 class NotRegularFileError(OSError):
@@ -72,20 +74,42 @@ def open_regular(path: str | Path, *, no_follow: bool = False) -> int:
         NotRegularFileError: a FIFO, device, directory, socket, or a symlink with ``no_follow``.
         OSError: other I/O errors.
     """
-    flags = os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
+    return _open_checked(path, os.O_RDONLY, no_follow=no_follow)
+
+
+def open_regular_for_update(path: str | Path, *, mode: int = 0o644) -> int:
+    """A read-write descriptor of a regular file, created if missing; the caller closes it.
+
+    For files a process keeps open inside a shared directory (the buffer's lock files): a
+    symlink there is never followed (``O_NOFOLLOW``, also when creating), and a FIFO, device or
+    directory under the name is refused without blocking.
+
+    Raises:
+        NotRegularFileError: a FIFO, device, directory, socket or symlink.
+        OSError: other I/O errors (``EROFS``, ``EACCES``, ...).
+    """
+    return _open_checked(path, os.O_RDWR | os.O_CREAT, no_follow=True, mode=mode)
+
+
+def _open_checked(path: str | Path, flags: int, *, no_follow: bool, mode: int = 0o644) -> int:
+    """``os.open`` with ``O_NONBLOCK | O_CLOEXEC`` that returns only a regular file's descriptor."""
+    flags |= os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
     if no_follow:
         flags |= os.O_NOFOLLOW
     try:
-        fd = os.open(path, flags)
+        fd = os.open(path, flags, mode)
     except OSError as err:
         if no_follow and err.errno == errno.ELOOP:  # the last component is a symlink
             msg = f"{path}: expected a regular file, got a symlink"
             raise NotRegularFileError(msg) from err
+        if err.errno == errno.EISDIR:  # opening a directory for writing
+            msg = f"{path}: expected a regular file, got a directory"
+            raise NotRegularFileError(msg) from err
         raise
-    mode = os.fstat(fd).st_mode
-    if not stat.S_ISREG(mode):
+    st_mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(st_mode):
         os.close(fd)
-        msg = f"{path}: expected a regular file, got {file_kind(mode)}"
+        msg = f"{path}: expected a regular file, got {file_kind(st_mode)}"
         raise NotRegularFileError(msg)
     return fd
 

@@ -3,7 +3,9 @@
 An actor is stateless apart from its episode counter, which it recovers from the directory, so
 it may start before the learner (it waits for config.yaml), be killed at any moment (a half
 written episode is a ``.tmp-*`` file that nobody reads) and be restarted anywhere the directory
-is mounted. Everything random about episode ``seq`` of actor ``K`` (its world, the env's reset
+is mounted. One process runs an actor id at a time (``BUFFER/actor_<K>.lock``, training.locks), and
+an actor whose parent died while no learner owns the directory exits (:func:`exit_when_orphaned`).
+Everything random about episode ``seq`` of actor ``K`` (its world, the env's reset
 seed, the exploration noise) is derived from (run seed, K, seq), so a restarted actor replays
 the same schedule.
 """
@@ -14,6 +16,7 @@ import dataclasses
 import functools
 import logging
 import os
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -26,10 +29,14 @@ from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.training.buffer_dir import BufferDir, retry_when_disk_full
 from ros_jackal_ext.training.config import RunConfig, run_config_from_dict
 from ros_jackal_ext.training.episode_file import CollectedEpisode, write_episode
+from ros_jackal_ext.training.locks import owner_alive, take_actor
 
-__all__ = ["ActorReport", "episode_seed", "make_env", "run_actor", "world_for_episode"]
+__all__ = ["ActorReport", "episode_seed", "exit_when_orphaned", "make_env", "run_actor",
+           "world_for_episode"]
 
 log = logging.getLogger(__name__)
+ORPHAN_CHECK_S = 0.25
+"""How often an actor process checks whether it has been orphaned."""
 
 
 def world_for_episode(worlds: tuple[str, ...], seed: int, actor_id: int, episode: int) -> str:
@@ -85,13 +92,20 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
         should_stop: polled between steps and while waiting (signal handlers set it).
 
     Raises:
-        BufferError: the run id changed under the actor (the directory was reused by a new run).
+        BufferError: the run id changed under the actor (the directory was reused by a new run),
+            or another process runs this actor id.
     """
+    buffer = BufferDir(root)
+    with take_actor(buffer.root, actor_id):  # before anything is read: one writer per id
+        return _collect(buffer, actor_id, max_episodes, should_stop)
+
+
+def _collect(buffer: BufferDir, actor_id: int, max_episodes: int | None,
+             should_stop: Callable[[], bool]) -> ActorReport:
+    """:func:`run_actor`'s loop, run while this process holds the actor's lock."""
     import torch
 
     from ros_jackal_ext.rl_algos import nets, serialize
-
-    buffer = BufferDir(root)
 
     def finished() -> bool:  # told to stop, or the learner has finished the run
         return should_stop() or buffer.stop_requested()
@@ -151,6 +165,27 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
     finally:
         env.close()
     return ActorReport(episodes=episodes, steps=steps, first_seq=first_seq, next_seq=seq)
+
+
+def exit_when_orphaned(root: str | Path, actor_id: int, poll_s: float = ORPHAN_CHECK_S) -> None:
+    """End this process once its parent has died and no learner owns ``root``.
+
+    ``train`` kills its actors through the kernel (PR_SET_PDEATHSIG) when it dies; an actor
+    started some other way (a script, ``srun``) would otherwise run on unseen. A thread checks
+    every ``poll_s``, so it sees this within a second wherever the main thread is (a long env
+    reset included). Both conditions are needed: an actor whose shell exited (``nohup``) still
+    feeds a live learner, and one whose learner is restarting still has its parent.
+    """
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent or owner_alive(root):
+            time.sleep(poll_s)
+        log.error("actor %d: parent process %d died and no learner owns %s; exiting (an "
+                  "orphan; its unfinished episode is dropped)", actor_id, parent, root)
+        os._exit(1)  # the main thread may be deep in a reset: no clean-up to wait for
+
+    threading.Thread(target=watch, name=f"actor_{actor_id}-orphan-watch", daemon=True).start()
 
 
 def _check_run_id(buffer: BufferDir, run_id: str) -> None:

@@ -13,6 +13,7 @@ Layout (docs/buffer_protocol.md is the full specification)::
       actor_<K>/state.json           actor K: {"next_seq": s}
       actor_<K>/ingested/            learner: episodes consumed but not yet in a checkpoint
       quarantine/<name> + <name>.reason.json  learner: rejected files and why
+      owner.lock, actor_<K>.lock     the learner side / actor K, while it runs (training/locks.py)
 
 Every file is written with ros_jackal_ext.atomic (temp name, fsync, rename), so a reader sees a
 complete file or none, and ``.tmp-*`` leftovers of a killed writer are ignored by name. Nothing is

@@ -7,7 +7,10 @@ import logging
 import signal
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from ros_jackal_ext.training.config import RunConfig
 
 __all__ = ["add_parser"]
 
@@ -28,6 +31,8 @@ def add_parser(subparsers: Any) -> None:
     learner.add_argument("--config", required=True, type=Path, help="run config YAML")
     learner.add_argument("--buffer", required=True, type=Path, help="buffer directory")
     _add_learner_options(learner)
+    learner.add_argument("--owner-lock-fd", type=int, default=None,
+                         help=argparse.SUPPRESS)  # train's owner lock, inherited (locks.py)
     learner.set_defaults(func=_learner)
 
     actor = subparsers.add_parser("actor", help="run one rollout actor",
@@ -104,6 +109,7 @@ def _learner(args: argparse.Namespace) -> int:
     from ros_jackal_ext.training.buffer_dir import storage_errors
     from ros_jackal_ext.training.config import check_run, load_run_config
     from ros_jackal_ext.training.learner import Learner
+    from ros_jackal_ext.training.locks import adopt_owner, take_owner
 
     _setup_logging()
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
@@ -113,20 +119,24 @@ def _learner(args: argparse.Namespace) -> int:
     logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
     flag = _StopFlag()
     with storage_errors(args.buffer):  # ENOSPC/EROFS: one line that says what to do
-        learner = Learner(config, args.buffer, logdir, resume=args.resume,
-                          init_from=args.init_from, should_stop=flag)
-        finished = learner.run()
+        lock = (take_owner(args.buffer, "learner") if args.owner_lock_fd is None
+                else adopt_owner(args.buffer, args.owner_lock_fd))
+        with lock:  # before anything in the buffer is read or written
+            learner = Learner(config, args.buffer, logdir, resume=args.resume,
+                              init_from=args.init_from, should_stop=flag)
+            finished = learner.run()
     print(f"learner: {'finished' if finished else 'stopped'} at {learner.env_steps} env steps, "
           f"{learner.td3.num_updates} updates; logdir {logdir}")
     return 0
 
 
 def _actor(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.training.actor import run_actor
+    from ros_jackal_ext.training.actor import exit_when_orphaned, run_actor
     from ros_jackal_ext.training.buffer_dir import storage_errors
 
     _setup_logging()
     flag = _StopFlag()
+    exit_when_orphaned(args.buffer, args.actor_id)
     try:
         with storage_errors(args.buffer):
             report = run_actor(args.buffer, args.actor_id, max_episodes=args.max_episodes,
@@ -139,12 +149,9 @@ def _actor(args: argparse.Namespace) -> int:
 
 
 def _train(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
-    from ros_jackal_ext.errors import ConfigError
-    from ros_jackal_ext.training.buffer_dir import BufferDir
+    from ros_jackal_ext.training.buffer_dir import storage_errors
     from ros_jackal_ext.training.config import check_run, load_run_config
-    from ros_jackal_ext.training.supervisor import Supervisor
+    from ros_jackal_ext.training.locks import take_owner
 
     config = load_run_config(args.config).with_overrides(max_steps=args.max_steps,
                                                          num_actors=args.actors, seed=args.seed,
@@ -152,6 +159,21 @@ def _train(args: argparse.Namespace) -> int:
     check_run(config, where=args.config)  # a bad world would crash-loop every actor
     buffer = _default_dir(args.config, args.buffer, "buffer", config.seed)
     logdir = _default_dir(args.config, args.logdir, "logs", config.seed)
+    with storage_errors(buffer):
+        owner = take_owner(buffer, "train")  # a second train on this buffer stops here
+    with owner:
+        return _supervise(args, config, buffer, logdir, owner.fd)
+
+
+def _supervise(args: argparse.Namespace, config: RunConfig, buffer: Path, logdir: Path,
+               owner_fd: int) -> int:
+    """``train`` once it owns ``buffer``: start and watch the learner (sharing the lock)."""
+    from tqdm import tqdm
+
+    from ros_jackal_ext.errors import ConfigError
+    from ros_jackal_ext.training.buffer_dir import BufferDir
+    from ros_jackal_ext.training.supervisor import Supervisor
+
     if args.resume:  # the last finish's stop.json would make the new actors exit at once
         BufferDir(buffer).clear_stop()
     existing = None if args.resume else BufferDir(buffer).run_id()
@@ -159,7 +181,8 @@ def _train(args: argparse.Namespace) -> int:
         msg = (f"expected an empty buffer directory, got run {existing}; pass --resume to "
                "continue it, or --buffer/--logdir for a new run")
         raise ConfigError(msg, where=buffer, field="--buffer")
-    learner_args = ["--config", str(args.config), "--buffer", str(buffer), "--logdir", str(logdir)]
+    learner_args = ["--config", str(args.config), "--buffer", str(buffer), "--logdir", str(logdir),
+                    "--owner-lock-fd", str(owner_fd)]
     if args.max_steps is not None:
         learner_args += ["--max-steps", str(args.max_steps)]
     if args.actors is not None:
@@ -193,7 +216,8 @@ def _train(args: argparse.Namespace) -> int:
                                 f"updates {progress['updates']} [{progress['phase']}]",
                                 refresh=False)
 
-        status = Supervisor(learner_args, buffer, logdir, num_actors).run(progress=show)
+        status = Supervisor(learner_args, buffer, logdir, num_actors,
+                            learner_fds=(owner_fd,)).run(progress=show)
     _print_thresholds(logdir)
     return status
 

@@ -3,14 +3,19 @@
 The children are ordinary ``ros_jackal_ext learner`` / ``actor`` processes (the same ones a
 cluster would run), talking only through the buffer directory. They run in their own sessions,
 so a terminal's Ctrl-C reaches the supervisor alone; it then sends SIGTERM to every child (the
-learner writes a checkpoint, actors drop their unfinished episode) and SIGKILLs any that linger.
-On Linux each child also gets PR_SET_PDEATHSIG, so even a ``kill -9`` of the supervisor leaves no
-orphans. A crashed actor is restarted and reported; one that crashes the same way
+learner writes a checkpoint, actors drop their unfinished episode) and SIGKILLs an actor still
+there after ``ACTOR_STOP_GRACE_S`` (a hung one must not hold the stop up) and the learner after
+``LEARNER_STOP_GRACE_S``, or at once on a second Ctrl-C. On Linux each child also gets
+PR_SET_PDEATHSIG, so even a ``kill -9`` of the supervisor leaves no orphans: the learner gets
+SIGTERM (its checkpoint), an actor SIGKILL (it loses at most an unfinished episode, and no long
+reset delays it). The supervisor holds the buffer's owner lock (``training.locks``); the learner
+shares it through an inherited descriptor, actors never do.
+
+A crashed actor is restarted and reported; one that crashes the same way
 ``MAX_IDENTICAL_CRASHES`` times in a row without writing an episode ends the run with that error
 (a bad config or world would otherwise be retried forever). An actor that exits cleanly while no
 stop.json is in force (it saw the previous finish's) is restarted too. If the learner exits, the
-run is over.
-Child output goes to ``LOGDIR/logs/{learner,actor_<K>}.log``.
+run is over. Child output goes to ``LOGDIR/logs/{learner,actor_<K>}.log``.
 """
 
 from __future__ import annotations
@@ -24,13 +29,17 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
-from ros_jackal_ext.processes import die_with_parent as _die_with_parent
+from ros_jackal_ext.processes import parent_death_signal
 from ros_jackal_ext.training.learner import progress_path
 
 __all__ = ["Supervisor"]
 
-STOP_GRACE_S = 120.0
+LEARNER_STOP_GRACE_S = 120.0
 """How long the learner may take to write its final checkpoint after SIGTERM."""
+ACTOR_STOP_GRACE_S = 3.0
+"""How long an actor may take to stop after SIGTERM (it only drops its unfinished episode)."""
+KILL_WAIT_S = 5.0
+"""How long to wait for a SIGKILLed child to be gone (one stuck in the kernel is reported)."""
 MAX_IDENTICAL_CRASHES = 5
 """Consecutive crashes of one actor with the same exit code and last log line, with no episode
 written in between, after which the supervisor gives up on the run."""
@@ -40,8 +49,11 @@ class Supervisor:
     """Starts, watches and stops the learner and actor processes of one local run."""
 
     def __init__(self, learner_args: Sequence[str], buffer: Path, logdir: Path, num_actors: int,
-                 *, out: TextIO = sys.stderr, restart_delay_s: float = 1.0):
+                 *, out: TextIO = sys.stderr, restart_delay_s: float = 1.0,
+                 learner_fds: Sequence[int] = ()):
+        """``learner_fds``: descriptors the learner inherits (the owner lock), no actor does."""
         self.learner_args = list(learner_args)
+        self.learner_fds = tuple(learner_fds)
         self.buffer = buffer
         self.logdir = logdir
         self.num_actors = num_actors
@@ -52,12 +64,14 @@ class Supervisor:
         self.actors: dict[int, subprocess.Popen[bytes]] = {}
         self.restarts: dict[int, int] = {}
         self.stopping = False
+        self.hurry = False  # a second signal: kill what is left now
         self.gave_up: str | None = None
         self._crashes: dict[int, tuple[str, int]] = {}  # actor -> (signature, times in a row)
         self._started_at: dict[int, int] = {}  # actor -> its next episode number at spawn
         self._finished: set[int] = set()
 
-    def _spawn(self, args: Sequence[str], log_name: str) -> subprocess.Popen[bytes]:
+    def _spawn(self, args: Sequence[str], log_name: str, *, death_signal: int,
+               pass_fds: Sequence[int] = ()) -> subprocess.Popen[bytes]:
         from ros_jackal_ext.training.buffer_dir import storage_errors
 
         with storage_errors(self.log_dir):  # a read-only or full logdir: one line, no traceback
@@ -66,20 +80,22 @@ class Supervisor:
         with log_file:
             return subprocess.Popen([sys.executable, "-m", "ros_jackal_ext.cli", *args],
                                     stdout=log_file, stderr=subprocess.STDOUT,
-                                    start_new_session=True, preexec_fn=_die_with_parent)
+                                    start_new_session=True, pass_fds=pass_fds,
+                                    preexec_fn=parent_death_signal(death_signal))
 
     def _spawn_actor(self, actor_id: int) -> None:
         self._started_at[actor_id] = self._next_seq(actor_id)
         self.actors[actor_id] = self._spawn(
             ["actor", "--buffer", str(self.buffer), "--id", str(actor_id)],
-            f"actor_{actor_id}.log")
+            f"actor_{actor_id}.log", death_signal=signal.SIGKILL)
 
     def run(self, progress: Any = None) -> int:
         """Supervise until the learner exits or a signal arrives; returns the learner's code."""
         previous = {sig: signal.signal(sig, self._on_signal)
                     for sig in (signal.SIGINT, signal.SIGTERM)}
         try:
-            self.learner = self._spawn(["learner", *self.learner_args], "learner.log")
+            self.learner = self._spawn(["learner", *self.learner_args], "learner.log",
+                                       death_signal=signal.SIGTERM, pass_fds=self.learner_fds)
             for actor_id in range(self.num_actors):
                 self._spawn_actor(actor_id)
             while not self.stopping:
@@ -101,6 +117,7 @@ class Supervisor:
                 signal.signal(sig, handler)
 
     def _on_signal(self, signum: int, frame: Any) -> None:
+        self.hurry = self.stopping
         self.stopping = True
 
     def _watch_actors(self) -> None:
@@ -162,20 +179,35 @@ class Supervisor:
         return code
 
     def _shutdown(self) -> int:
-        """SIGTERM every child, wait, SIGKILL stragglers; returns the learner's exit code."""
-        children = [p for p in (self.learner, *self.actors.values()) if p is not None]
-        for proc in children:
-            if proc.poll() is None:
+        """SIGTERM every child, SIGKILL stragglers after their grace; the learner's exit code.
+
+        Actors and the learner stop in parallel; every wait has a deadline.
+        """
+        actors = list(self.actors.values())
+        for proc in (self.learner, *actors):
+            if proc is not None and proc.poll() is None:
                 proc.send_signal(signal.SIGTERM)
-        deadline = time.monotonic() + STOP_GRACE_S
-        for proc in children:
-            try:
-                proc.wait(timeout=max(deadline - time.monotonic(), 0.1))
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
+        self._stop_within(actors, ACTOR_STOP_GRACE_S)
+        if self.learner is not None:
+            self._stop_within([self.learner], LEARNER_STOP_GRACE_S)
         code = self.learner.returncode if self.learner is not None else 0
         return 130 if self.stopping and code in (0, None) else int(code or 0)
+
+    def _stop_within(self, procs: Sequence[subprocess.Popen[bytes]], grace_s: float) -> None:
+        """Wait up to ``grace_s`` (less after a second signal) for ``procs``, then SIGKILL them."""
+        deadline = time.monotonic() + grace_s
+        while (any(p.poll() is None for p in procs) and time.monotonic() < deadline
+               and not self.hurry):
+            time.sleep(0.05)
+        for proc in procs:
+            if proc.poll() is not None:
+                continue
+            proc.kill()
+            try:
+                proc.wait(timeout=KILL_WAIT_S)
+            except subprocess.TimeoutExpired:
+                self._report(f"pid {proc.pid} did not exit {KILL_WAIT_S:g} s after SIGKILL "
+                             "(stuck in the kernel?); leaving it")
 
     def read_progress(self) -> dict[str, Any] | None:
         """The learner's latest progress.json, or None before its first write."""
