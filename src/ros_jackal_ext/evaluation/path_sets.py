@@ -72,7 +72,13 @@ from ros_jackal_ext.evaluation.optimal import (
     VisibilityGraph,
     grown_obstacles,
 )
-from ros_jackal_ext.paths import configs_dir, package_root, resolve_world
+from ros_jackal_ext.paths import (
+    configs_dir,
+    package_root,
+    path_set_names,
+    resolve_path_set,
+    resolve_world,
+)
 from ros_jackal_ext.sim.geometry import Bounds, Box, Pose2D, World
 
 __all__ = ["CORRIDOR_SEED", "CORRIDOR_SPEC", "HELDOUT_DYNAMIC_SEED", "HELDOUT_SPEC", "PathSet",
@@ -112,15 +118,13 @@ class PathSet:
 
 
 def load_paths(path: str | Path) -> PathSet:
-    """Read and validate a path file; a bare name resolves in configs/paths/.
+    """Read and validate a path file; a bare name is a shipped set (``paths.resolve_path_set``).
 
     Raises:
-        ConfigError: missing file, unknown key, bad or non-finite value, no paths, a duplicate
-            name, or no world.
+        ConfigError: missing file or shipped name, unknown key, bad or non-finite value, no
+            paths, a duplicate name, or no world.
     """
-    file = Path(path)
-    if not file.is_file() and (configs_dir() / "paths" / f"{path}.yaml").is_file():
-        file = configs_dir() / "paths" / f"{path}.yaml"
+    file = resolve_path_set(path)
     loaded = from_dict(PathSet, load_yaml(file), where=file)  # NaN/inf: from_dict refuses
     if not loaded.paths:  # evaluating nothing would "succeed" with empty results
         msg = "expected at least one path, got an empty list"
@@ -414,7 +418,8 @@ def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
 
 
 def add_parser(subparsers: Any) -> None:
-    """Register ``dynamic-sets``."""
+    """Register ``dynamic-sets`` and ``paths list``."""
+    _add_list_action(subparsers.choices["paths"])
     p = subparsers.add_parser("dynamic-sets", help="write (or --check) the dynamic test sets: "
                               "worlds/dynamic/corridor.world and configs/paths/dynamic_*.yaml")
     p.add_argument("--root", type=Path, default=None,
@@ -425,6 +430,27 @@ def add_parser(subparsers: Any) -> None:
                    help="also draw the first task of each set with its obstacles' tracks "
                         "(docs/images/dynamic_tracks.png)")
     p.set_defaults(func=_run)
+
+
+def _add_list_action(paths_command: argparse.ArgumentParser) -> None:
+    """Add ``list`` to the ``paths`` command that evaluation.commands registers before this module.
+
+    argparse has no public way to reach a parser's sub-command group, hence ``_actions``.
+    """
+    group = next(action for action in paths_command._actions
+                 if isinstance(action, argparse._SubParsersAction))
+    listing = group.add_parser("list", help="list the shipped path sets (a bare --paths NAME)")
+    listing.set_defaults(func=_list)
+
+
+def _list(args: argparse.Namespace) -> int:
+    """One line per shipped set: name, number of paths, description."""
+    names = path_set_names()
+    width = max(map(len, names), default=0)
+    for name in names:
+        loaded = load_paths(name)
+        print(f"{name:<{width}}  {len(loaded.paths):4d} paths  {loaded.description}")
+    return 0
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -4,6 +4,24 @@ Only this subpackage imports rospy. ``conversions`` turns simulator values into 
 back, ``msgs`` finds Gazebo's model-state types (gazebo_msgs, else this package's identical
 copies), ``sim_node`` and ``policy_node`` hold the nodes' ``main()``, and ``ros_backend`` is the
 env's :class:`~ros_jackal_ext.envs.backends.Backend` over ROS.
+
+Everything here needs rospy, and every way in (``backend="ros"``, ``--backend ros``, the nodes)
+imports this package first; where rospy is missing (a pip install without ROS) the import fails
+with :data:`ROS_REQUIRED`, which the CLI prints as its one error line, instead of a
+ModuleNotFoundError deep in a module.
 """
 
-__all__ = ["conversions", "msgs", "policy_node", "ros_backend", "sim_node"]
+import sys
+from importlib import util
+
+from ros_jackal_ext.errors import RosJackalExtError
+
+__all__ = ["ROS_REQUIRED", "conversions", "msgs", "policy_node", "ros_backend", "sim_node"]
+
+ROS_REQUIRED = ("expected ROS 1 (rospy) for --backend ros, backend='ros' and the ROS nodes, got "
+                f"none importable by {sys.executable}; set it up as the README says: ./setup.sh "
+                "in a checkout on Debian 12, then .venv/bin/ros_jackal_ext (the rest of the "
+                "package works without ROS)")
+
+if util.find_spec("rospy") is None:
+    raise RosJackalExtError(ROS_REQUIRED, where="ros_jackal_ext.ros")
