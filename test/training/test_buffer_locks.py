@@ -27,6 +27,7 @@ from ros_jackal_ext.training.episode_file import EpisodeSpec, read_episode
 from ros_jackal_ext.training.learner import progress_path
 from ros_jackal_ext.training.locks import (
     actor_lock_path,
+    adopt_owner,
     owner_alive,
     owner_lock_path,
     take_actor,
@@ -172,6 +173,22 @@ def test_a_second_actor_with_one_id_is_refused_another_id_is_not(tmp_path: Path)
         with take_actor(buffer, 2):  # free at once after kill -9
             assert _holds(actor_lock_path(buffer, 2), os.getpid())
     assert BufferDir(buffer).actor_ids() == []  # actor_2.lock is no actor folder
+
+
+def test_a_learner_adopts_only_a_descriptor_that_holds_the_owner_lock(tmp_path: Path) -> None:
+    buffer = tmp_path / "buffer"
+    holder = _hold_owner(buffer)
+    other = os.open(tmp_path / "other.lock", os.O_RDWR | os.O_CREAT)
+    unlocked = os.open(owner_lock_path(buffer), os.O_RDWR)  # the right file, not the holder's
+    with _reaped(holder):
+        try:
+            with pytest.raises(BufferError, match="--owner-lock-fd: expected an open descriptor"):
+                adopt_owner(buffer, other)
+            with pytest.raises(BufferError, match=f"owned by learner pid {holder.pid} "):
+                adopt_owner(buffer, unlocked)
+        finally:
+            os.close(other)
+            os.close(unlocked)
 
 
 @pytest.mark.parametrize("kind", ["symlink", "fifo", "directory"])

@@ -145,11 +145,14 @@ def owner_alive(root: str | Path) -> bool:
 
 def _take(path: Path, record: dict[str, Any], refusal: str, *, where: str | Path) -> BufferLock:
     """Open ``path`` as a regular file (never a symlink or FIFO), lock it, record the holder."""
-    path.parent.mkdir(parents=True, exist_ok=True)
     try:
+        path.parent.mkdir(parents=True, exist_ok=True)
         fd = open_regular_for_update(path)
     except NotRegularFileError as err:
         raise BufferError(str(err).removeprefix(f"{path}: "), where=path) from err
+    except PermissionError as err:  # (a full or read-only disk is the caller's storage_errors)
+        msg = f"expected a lock file this user can open for writing, got {err.strerror}"
+        raise BufferError(msg, where=path) from err
     try:
         _lock(path, fd, refusal, where=where)
     except BaseException:
