@@ -54,6 +54,8 @@ CLOCK = "/clock"
 GOAL = "/move_base_simple/goal"
 """geometry_msgs/PoseStamped, RViz's "2D Nav Goal"."""
 PLAN = "/move_base/NavfnROS/plan"
+RUN_META = "/ros_jackal_ext/run_meta"
+"""Ours, in recorded bags: std_msgs/String, JSON of how the run was made (its score preset)."""
 """nav_msgs/Path of the global planner (move_base's NavfnROS name)."""
 
 # -- services (gazebo_ros) ---------------------------------------------------------------------

@@ -105,3 +105,36 @@ def test_evaluate_refuses_a_used_out_and_force_replaces_only_a_result(tmp_path, 
         with pytest.raises(ConfigError, match=r"notes: --(out|force): expected"):
             run([*argv[:-1], str(other), *extra])
     assert (other / "thesis.tex").read_text() == "mine"
+
+
+def test_analyze_scores_bags_under_their_recorded_preset_and_compare_refuses_mixed(
+        tmp_path, tiny_policy, capsys):
+    import csv
+    import json
+
+    from ros_jackal_ext.bags.reader import read_bag
+    from ros_jackal_ext.errors import ConfigError
+
+    paths = tmp_path / "paths.yaml"
+    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
+                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    assert run(["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--preset",
+                "movebase", "--record-bags", str(tmp_path / "bags"), "--out",
+                str(tmp_path / "live")]) == 0
+    bag = tmp_path / "bags" / "a-run0.bag"
+    assert read_bag(bag).meta == {"preset": "movebase", "model": str(tiny_policy),
+                                  "planner": "none"}
+    assert run(["analyze", str(bag), "--paths", str(paths), "--out", str(tmp_path / "auto")]) == 0
+    auto = json.loads((tmp_path / "auto" / "meta.json").read_text())
+    assert auto["preset"] == "movebase"  # as recorded, not the thesis default
+    live_rows, auto_rows = (list(csv.DictReader((tmp_path / d / "results.csv").open()))
+                            for d in ("live", "auto"))
+    assert [r["score"] for r in auto_rows] == [r["score"] for r in live_rows]
+    capsys.readouterr()
+    assert run(["analyze", str(bag), "--paths", str(paths), "--preset", "thesis", "--out",
+                str(tmp_path / "thesis")]) == 0
+    assert "recorded under preset 'movebase', scored under --preset 'thesis'" in \
+        capsys.readouterr().out
+    with pytest.raises(ConfigError, match=r"compare: dirs: expected result directories scored "
+                                          r"under one preset"):
+        run(["compare", str(tmp_path / "live"), str(tmp_path / "thesis")])

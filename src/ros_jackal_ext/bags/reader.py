@@ -26,6 +26,7 @@ goes through, so this package needs nothing above ``sim/``.
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -61,6 +62,9 @@ class BagRun(NamedTuple):
     tracks: dict[str, np.ndarray] | None = None
     """Model name -> its (x, y) in every /gazebo/model_states message that lists it, [K, 2];
     the robot (``jackal``) left out. None without that topic."""
+    meta: dict[str, Any] | None = None
+    """How the run was made (``preset``, ``model``, ``planner``), from /ros_jackal_ext/run_meta;
+    None for bags recorded without it (Gazebo, older bags)."""
 
 
 def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRun:
@@ -81,8 +85,9 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     kinds: list[tuple[int, bool]] = []
     tracks: dict[str, list[tuple[float, float]]] | None = None
     robot: list[tuple[int, float, float]] = []  # the robot's world (x, y) in model_states
+    meta: dict[str, Any] | None = None
     wanted = {ros_names.GOAL, ros_names.ODOM, ros_names.COLLISION, ros_names.PLAN,
-              ros_names.MODEL_STATES, ros_names.COLLISION_DYNAMIC}
+              ros_names.MODEL_STATES, ros_names.COLLISION_DYNAMIC, ros_names.RUN_META}
     try:
         with AnyReader([file], default_typestore=typestore()) as reader:
             connections = [c for c in reader.connections if c.topic in wanted]
@@ -106,6 +111,8 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
                                                                 pose.position.y))
                 elif conn.topic == ros_names.COLLISION_DYNAMIC:
                     kinds.append((t, bool(msg.data)))
+                elif conn.topic == ros_names.RUN_META:
+                    meta = _run_meta(msg.data, file)
                 else:
                     plan = np.array([(q.pose.position.x, q.pose.position.y) for q in msg.poses])
     except Exception as err:  # rosbags raises several unrelated types for a bad file
@@ -140,7 +147,20 @@ def read_bag(path: str | Path, goal: tuple[float, float] | None = None) -> BagRu
     poses[:, :2] += shift
     return BagRun(times, poses, collided, (float(goal[0] + shift[0]), float(goal[1] + shift[1])),
                   plan + shift, dynamic, None if tracks is None else
-                  {name: np.array(xy, dtype=np.float64) for name, xy in tracks.items()})
+                  {name: np.array(xy, dtype=np.float64) for name, xy in tracks.items()}, meta)
+
+
+def _run_meta(text: str, file: Path) -> dict[str, Any]:
+    """The run's metadata message, a JSON object (else an error naming the bag and topic)."""
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as err:
+        problem = f"expected a JSON object, got {text[:80]!r}"
+        raise ConfigError(problem, where=file, field=ros_names.RUN_META) from err
+    if not isinstance(data, dict):
+        problem = f"expected a JSON object, got {type(data).__name__}"
+        raise ConfigError(problem, where=file, field=ros_names.RUN_META)
+    return data
 
 
 def _odom_origin(stamp: int, first: np.ndarray, robot: list[tuple[int, float, float]]

@@ -35,9 +35,10 @@ md5sum as gazebo_msgs'), as TFMessage is.
 from __future__ import annotations
 
 import importlib
+import json
 import math
 import os
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -64,6 +65,7 @@ TOPICS = {
     "plan": (ros_names.PLAN, "nav_msgs/msg/Path"),
     "model_states": (ros_names.MODEL_STATES, "gazebo_msgs/msg/ModelStates"),
     "collision_dynamic": (ros_names.COLLISION_DYNAMIC, "std_msgs/msg/Bool"),
+    "run_meta": (ros_names.RUN_META, "std_msgs/msg/String"),
 }
 """Recorder key -> (topic, message type); the names live in :mod:`ros_jackal_ext.ros_names`."""
 ODOM_FRAME, BASE_FRAME = ros_names.ODOM_FRAME, ros_names.BASE_FRAME
@@ -104,14 +106,18 @@ class BagRecorder:
         path: the bag to write (``.bag``); ``<path>.active`` while open.
         lidar: the scan geometry written into every LaserScan.
         scan_period: seconds between scans (LaserScan.scan_time), the control step.
+        meta: how the run was made (``preset``, ``model``, ``planner``), written once with the
+            goal on ``/ros_jackal_ext/run_meta`` so that ``analyze`` scores the bag as it was
+            scored live.
 
     Raises:
         FileExistsError: on open, when ``path`` or ``<path>.active`` exists.
     """
 
     def __init__(self, path: str | Path, lidar: LidarConfig | None = None,
-                 scan_period: float = 0.2) -> None:
+                 scan_period: float = 0.2, meta: Mapping[str, Any] | None = None) -> None:
         self.path = Path(path)
+        self.meta = dict(meta) if meta is not None else None
         self.active = self.path.with_name(self.path.name + ".active")
         self.lidar = lidar or LidarConfig()
         self.scan_period = scan_period
@@ -157,6 +163,8 @@ class BagRecorder:
         msg = self._t["geometry_msgs/msg/PoseStamped"](self._header("goal", t, ODOM_FRAME),
                                                        self._pose(x, y, yaw))
         self._write("goal", t, msg)
+        if self.meta is not None and "run_meta" not in self._connections:
+            self._write("run_meta", t, self._t["std_msgs/msg/String"](json.dumps(self.meta)))
         mount = self._transform(t, BASE_FRAME, self.lidar.frame_id, self.lidar.mount_x,
                                 self.lidar.mount_y, 0.0)
         self._write("tf_static", t, self._t["tf2_msgs/msg/TFMessage"]([mount]))

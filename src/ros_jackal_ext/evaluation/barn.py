@@ -169,7 +169,7 @@ def read_path_cells(path_file: Path, idx: int) -> np.ndarray:
 
     try:
         data = read_regular_bytes(path_file, limit=MAX_PATH_FILE_BYTES)
-        cells = np.load(io.BytesIO(data), allow_pickle=False)
+        cells: np.ndarray = np.asarray(np.load(io.BytesIO(data), allow_pickle=False))
     except FileNotFoundError as err:
         msg = f"expected the reference path of world {idx}, got no such file"
         raise ConfigError(msg, where=path_file, field="--worlds") from err
@@ -655,7 +655,10 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
                 if settings.record_bags is not None:
                     from ros_jackal_ext.bags.recorder import BagRecorder
 
-                    recorder = BagRecorder(bag_name(settings.record_bags, _test_path(w), run))
+                    recorder = BagRecorder(bag_name(settings.record_bags, _test_path(w), run),
+                                           meta={"preset": ROW_PRESET,
+                                                 "model": str(settings.model),
+                                                 "planner": settings.planner})
                     recorder.open()
                 try:
                     record = run_path(env, tap, stack, _test_path(w, start), run, score,

@@ -68,7 +68,9 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--world", default=None, help="world of bags not in --paths")
     p.add_argument("--goal", type=float, nargs=2, default=None, metavar=("X", "Y"),
                    help="goal (odom frame, m) for bags without a goal topic")
-    p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
+    p.add_argument("--preset", default=None,
+                   help="score preset: thesis | movebase (default: the one the bags were "
+                   "recorded under, else thesis)")
     p.add_argument("--success-radius", type=float, default=0.5, help="arrival distance (m)")
     p.set_defaults(func=_analyze)
     _add_model_and_paths_parsers(subparsers)

@@ -9,9 +9,10 @@ Both build one :class:`~.metrics.RunRecord` per run, measured by the same
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths, load_paths
@@ -25,6 +26,9 @@ from ros_jackal_ext.evaluation.runner import (
 )
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure, preset
 from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
+
+if TYPE_CHECKING:  # rosbags loads only when bags are read
+    from ros_jackal_ext.bags.reader import BagRun
 
 __all__ = ["EvalSettings", "analyze_bags", "evaluate"]
 
@@ -87,7 +91,10 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                 if settings.record_bags is not None:
                     from ros_jackal_ext.bags.recorder import BagRecorder
 
-                    recorder = BagRecorder(bag_name(settings.record_bags, path, run))
+                    recorder = BagRecorder(bag_name(settings.record_bags, path, run),
+                                           meta={"preset": settings.preset,
+                                                 "model": str(settings.model),
+                                                 "planner": settings.planner})
                     recorder.open()
                 try:
                     record = run_path(env, tap, stack, path, run, score,
@@ -116,8 +123,9 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
 
 
 def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str | Path | None,
-                 preset_name: str = "thesis", world: str | None = None,
-                 goal: tuple[float, float] | None = None, success_radius: float = 0.5) -> list[Row]:
+                 preset_name: str | None = None, world: str | None = None,
+                 goal: tuple[float, float] | None = None, success_radius: float = 0.5,
+                 warn: Callable[[str], None] = print) -> list[Row]:
     """Measure bags and write the same result directory as ``evaluate``.
 
     A bag named ``<path>-run<k>.bag`` (as ``evaluate --record-bags`` names them) takes its world
@@ -127,9 +135,14 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
     as ``paths_file`` lists the paths, then by run; bags of other paths follow, by name
     (``path_2`` before ``path_10``).
 
+    ``preset_name`` None scores the bags with the preset they were recorded under (their
+    /ros_jackal_ext/run_meta), else ``thesis``; a preset given that differs from a bag's
+    recorded one is taken, with a ``warn`` line naming the bag (a movebase run rescored under
+    thesis loses points the live run never lost).
+
     Raises:
-        ConfigError: a bag not in ``paths_file``, neither ``paths_file`` nor ``world``, or a bag
-            that cannot be read.
+        ConfigError: a bag not in ``paths_file``, neither ``paths_file`` nor ``world``, a bag
+            that cannot be read, or bags recorded under different presets without --preset.
     """
     from ros_jackal_ext.atomic import atomic_write_text
     from ros_jackal_ext.bags.reader import read_bag
@@ -140,13 +153,14 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
     if paths_file is None and world is None:
         msg = "expected --paths FILE or --world NAME, got neither"
         raise ConfigError(msg, where="analyze", field="--paths")
-    score = preset(preset_name)
     known = {p.name: p for p in load_paths(paths_file).paths} if paths_file else {}
     graph = VisibilityGraph(load_world(resolve_world(world))) if world else None
+    runs = [(bag, read_bag(bag, goal)) for bag in bags]
+    preset_name = _bag_preset(runs, preset_name, warn)
+    score = preset(preset_name)
     records: list[RunRecord] = []
-    for bag in bags:
+    for bag, data in runs:
         name, run = _bag_run(bag)
-        data = read_bag(bag, goal)
         samples = RunSamples(data.times, data.poses, data.collided, data.goal, data.dynamic)
         if name in known:
             path = known[name]
@@ -170,6 +184,25 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
             "bags": len(records), "label": "bags"}
     return write_result_dir(records, out, paths=path_set, score=score, meta=meta,
                             title=f"Analysis of {len(records)} bag(s)")
+
+
+def _bag_preset(runs: Sequence[tuple[str | Path, BagRun]], asked: str | None,
+                warn: Callable[[str], None]) -> str:
+    """The preset to score ``runs`` with: ``asked``, else the one they were recorded under."""
+    recorded = {str(bag): str(data.meta["preset"]) for bag, data in runs
+                if data.meta is not None and "preset" in data.meta}
+    if asked is not None:
+        for bag, name in recorded.items():
+            if name != asked:
+                warn(f"{bag}: recorded under preset {name!r}, scored under --preset {asked!r}")
+        return asked
+    kinds = sorted(set(recorded.values()))
+    if len(kinds) > 1:
+        first = {name: bag for bag, name in recorded.items()}
+        msg = (f"expected bags recorded under one preset, got {kinds} "
+               f"({', '.join(f'{n}: {b}' for n, b in first.items())}); pass --preset")
+        raise ConfigError(msg, where="analyze", field="--preset")
+    return kinds[0] if kinds else "thesis"
 
 
 def _bag_run(bag: str | Path) -> tuple[str, int]:

@@ -374,6 +374,11 @@ def compare(dirs: Sequence[Path], labels: Sequence[str] | None = None,
         msg = f"expected at least two result directories, got {len(dirs)}"
         raise ConfigError(msg, where="compare", field="dirs")
     results = [read_result_dir(d) for d in dirs]
+    presets = {str(d): r.meta.get("preset") for r, d in zip(results, dirs, strict=True)}
+    if len(set(presets.values())) > 1:  # one table of scores from two formulas would mislead
+        msg = (f"expected result directories scored under one preset, got "
+               f"{json.dumps(presets)}; rescore with analyze --preset or evaluate --preset")
+        raise ConfigError(msg, where="compare", field="dirs")
     names = list(labels) if labels else [str(r.meta.get("label") or d.name)
                                          for r, d in zip(results, dirs, strict=True)]
     if len(names) != len(dirs) or len(set(names)) != len(names):
