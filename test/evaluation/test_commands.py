@@ -138,3 +138,24 @@ def test_analyze_scores_bags_under_their_recorded_preset_and_compare_refuses_mix
     with pytest.raises(ConfigError, match=r"compare: dirs: expected result directories scored "
                                           r"under one preset"):
         run(["compare", str(tmp_path / "live"), str(tmp_path / "thesis")])
+
+
+@pytest.mark.parametrize("name", ["../../x", "..", "sub/extended", "extended.yaml"])
+def test_model_check_reads_only_cards_inside_models(name):
+    from ros_jackal_ext.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"models: name: expected a bare model name"):
+        run(["model", "check", name])
+
+
+@pytest.mark.parametrize(("option", "value"), [("--count", "1000000000"), ("--seed", "-1"),
+                                               ("--clearance", "-5"), ("--max", "3")])
+def test_paths_sample_refuses_values_outside_their_range(tmp_path, option, value):
+    from ros_jackal_ext.errors import ConfigError
+
+    argv = {"--world": "world_0", "--count": "3", "--min": "4", "--max": "6", "--seed": "0",
+            "--clearance": "1.0", option: value}
+    flat = [x for k, v in argv.items() for x in (k, v)]
+    with pytest.raises(ConfigError, match=rf"paths sample: {option}: expected a value"):
+        run(["paths", "sample", *flat, "-o", str(tmp_path / "p.yaml")])
+    assert not (tmp_path / "p.yaml").exists()

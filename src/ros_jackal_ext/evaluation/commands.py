@@ -18,6 +18,9 @@ from ros_jackal_ext.evaluation.result_dir import FORCE_HELP, claim_result_dir
 
 __all__ = ["add_parser"]
 
+MAX_SAMPLED_PATHS = 10_000
+"""``paths sample --count`` per world: a test set of 1e9 tasks would draw for days first."""
+
 
 def add_parser(subparsers: Any) -> None:
     """Register the evaluation subcommands."""
@@ -249,6 +252,15 @@ def _sample(args: argparse.Namespace) -> int:
     if args.output.suffix not in (".yaml", ".yml"):
         msg = f"expected a .yaml file, got {args.output.name!r}"
         raise ConfigError(msg, where="paths sample", field="--output")
+    for option, value, low, high in (("--count", args.count, 1, MAX_SAMPLED_PATHS),
+                                     ("--seed", args.seed, 0, None),
+                                     ("--clearance", args.clearance, 0.0, None),
+                                     ("--min", args.min, 0.0, None),
+                                     ("--max", args.max, args.min, None)):
+        if value < low or (high is not None and value > high):
+            span = f"in [{low:g}, {high:g}]" if high is not None else f">= {low:g}"
+            msg = f"expected a value {span}, got {value:g}"
+            raise ConfigError(msg, where="paths sample", field=option)
     spec = SampleSpec(args.count, args.min, args.max, args.clearance, args.seed,
                       inside_hull=args.inside_hull)
     paths = sample_paths(args.world, spec, name_prefix=args.prefix)

@@ -118,7 +118,15 @@ class ModelCard:
 
 
 def card_path(name: str, folder: Path | None = None) -> Path:
-    """``models/<name>.yaml`` (or in ``folder``)."""
+    """``models/<name>.yaml`` (or in ``folder``).
+
+    Raises:
+        ConfigError: ``name`` is no bare model name (``../../x`` would read a file outside
+            models/).
+    """
+    if not is_model_name(name) or name in (".", ".."):
+        msg = f"expected a bare model name (see `model list`), got {name!r}"
+        raise ConfigError(msg, where="models", field="name")
     return (folder or models_dir()) / f"{name}.yaml"
 
 
