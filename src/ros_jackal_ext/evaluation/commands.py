@@ -191,6 +191,8 @@ def _add_model_and_paths_parsers(subparsers: Any) -> None:
     sample.add_argument("--description", default="", help="the file's description")
     sample.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.yaml")
     sample.set_defaults(func=_sample)
+    listing = sub.add_parser("list", help="list the shipped path sets (a bare --paths NAME)")
+    listing.set_defaults(func=_list_paths)
 
 
 def _card(args: argparse.Namespace) -> int:
@@ -243,6 +245,12 @@ def _list(args: argparse.Namespace) -> int:
         print(f"{card.name:16s} {card.dtype}  {tr.config} seed {tr.seed}, {tr.env_steps} steps; "
               f"{ev.paths}: {ev.successes}/{ev.n_tasks}, score {ev.mean_score:.2f}")
     return 0
+
+
+def _list_paths(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.evaluation.path_sets import list_path_sets
+
+    return list_path_sets(args)
 
 
 def _sample(args: argparse.Namespace) -> int:

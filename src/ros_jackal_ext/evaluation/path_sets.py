@@ -418,8 +418,7 @@ def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
 
 
 def add_parser(subparsers: Any) -> None:
-    """Register ``dynamic-sets`` and ``paths list``."""
-    _add_list_action(subparsers.choices["paths"])
+    """Register ``dynamic-sets``."""
     p = subparsers.add_parser("dynamic-sets", help="write (or --check) the dynamic test sets: "
                               "worlds/dynamic/corridor.world and configs/paths/dynamic_*.yaml")
     p.add_argument("--root", type=Path, default=None,
@@ -432,19 +431,8 @@ def add_parser(subparsers: Any) -> None:
     p.set_defaults(func=_run)
 
 
-def _add_list_action(paths_command: argparse.ArgumentParser) -> None:
-    """Add ``list`` to the ``paths`` command that evaluation.commands registers before this module.
-
-    argparse has no public way to reach a parser's sub-command group, hence ``_actions``.
-    """
-    group = next(action for action in paths_command._actions
-                 if isinstance(action, argparse._SubParsersAction))
-    listing = group.add_parser("list", help="list the shipped path sets (a bare --paths NAME)")
-    listing.set_defaults(func=_list)
-
-
-def _list(args: argparse.Namespace) -> int:
-    """One line per shipped set: name, number of paths, description."""
+def list_path_sets(args: argparse.Namespace) -> int:
+    """``paths list``: one line per shipped set: name, number of paths, description."""
     names = path_set_names()
     width = max(map(len, names), default=0)
     for name in names:
