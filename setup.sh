@@ -34,7 +34,7 @@ if [ ! -x .venv/bin/python ]; then
   /usr/bin/python3 -m venv --system-site-packages .venv
 fi
 stamp=.venv/.requirements.sha
-X
+want="$(cat requirements.txt setup.py pyproject.toml package.xml | sha256sum | cut -d' ' -f1)"
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   echo "[setup] pip: installing requirements"
   .venv/bin/python -m pip install -q --upgrade pip
