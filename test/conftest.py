@@ -21,8 +21,15 @@ SHARED = Path(os.environ.get("ROS_JACKAL_EXT_SHARED")
 REFERENCE_WORLDS = SHARED / "reference_worlds"
 
 
+INTEGRATION = Path(__file__).resolve().parent / "integration"
+"""Every test here starts a real roscore or roslaunch: the ``ros`` tier, marked or not."""
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """Deselect ``shared`` tests when ../shared/reference_worlds is not there."""
+    """Put test/integration in the ``ros`` tier; deselect ``shared`` tests without the folder."""
+    for item in items:
+        if INTEGRATION in Path(item.path).parents:
+            item.add_marker(pytest.mark.ros)
     if REFERENCE_WORLDS.is_dir():
         return
     shared = [item for item in items if item.get_closest_marker("shared") is not None]
