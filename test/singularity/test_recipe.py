@@ -34,6 +34,9 @@ NOT_IN_IMAGE = {
     "test": "the test suite runs on the host; the image runs %test",
     "bench": "benchmarks run on the host",
     "singularity": "recipe and launchers run on the host (smoke_test.py is copied on its own)",
+    "MANIFEST.in": "what a source distribution holds; the image installs from the tree",
+    "examples": "stand-alone scripts for users without ROS, run on the host",
+    "barn_challenge": "the jackal_helper shim for the BARN Challenge's own container",
 }
 """Tracked top-level entries the image deliberately leaves out, and why."""
 
