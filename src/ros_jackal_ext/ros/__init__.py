@@ -1,8 +1,9 @@
 """ROS 1 adapters: the sim node with Gazebo's interface, the env's ROS backend, the policy node.
 
 Only this subpackage imports rospy. ``conversions`` turns simulator values into ROS messages and
-back, ``msgs`` finds Gazebo's model-state types (gazebo_msgs, else this package's identical
-copies), ``sim_node`` and ``policy_node`` hold the nodes' ``main()``, and ``ros_backend`` is the
+back, ``msgs`` finds Gazebo's model-state types (the system's gazebo_msgs, else the one
+setup.sh builds from catkin_msgs/), ``sim_node`` and ``nav_node`` (``policy_node`` is its alias)
+hold the nodes' ``main()``, and ``ros_backend`` is the
 env's :class:`~ros_jackal_ext.envs.backends.Backend` over ROS.
 
 Everything here needs rospy, and every way in (``backend="ros"``, ``--backend ros``, the nodes)
@@ -16,7 +17,8 @@ from importlib import util
 
 from ros_jackal_ext.errors import RosJackalExtError
 
-__all__ = ["ROS_REQUIRED", "conversions", "msgs", "policy_node", "ros_backend", "sim_node"]
+__all__ = ["ROS_REQUIRED", "conversions", "msgs", "nav_node", "policy_node", "ros_backend",
+           "sim_node"]
 
 ROS_REQUIRED = ("expected ROS 1 (rospy) for --backend ros, backend='ros' and the ROS nodes, got "
                 f"none importable by {sys.executable}; set it up as the README says: ./setup.sh "
