@@ -174,10 +174,25 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Clip the action to the twist limits, drive one time_step and score it (eq. 4.1)."""
+        v, w = self._command(action)
+        transition = self.backend.step(v, w, self.config.time_step)
+        reward, terminated, truncated, info = self._conclude(transition)
+        obs = build_observation(self.config, transition.scan, *self._believed(transition), v, w)
+        return obs, reward, terminated, truncated, info
+
+    def _command(self, action: np.ndarray) -> tuple[float, float]:
+        """The action clipped to the twist limits: the (v, w) a step drives."""
         cfg = self.config
-        v = min(max(float(action[0]), cfg.min_v), cfg.max_v)
-        w = min(max(float(action[1]), cfg.min_w), cfg.max_w)
-        transition = self.backend.step(v, w, cfg.time_step)
+        return (min(max(float(action[0]), cfg.min_v), cfg.max_v),
+                min(max(float(action[1]), cfg.min_w), cfg.max_w))
+
+    def _conclude(self, transition: Transition) -> tuple[float, bool, bool, dict[str, Any]]:
+        """Book the step that brought ``transition`` and score it: reward, ends and info.
+
+        Everything of a step but driving and the observation: the vector env (envs/vector.py)
+        drives its robots in batches and comes here for each of them.
+        """
+        cfg = self.config
         last_pose, pose = self._pose, transition.pose
         self._last, self._pose = transition, pose
         self._steps += 1
@@ -194,11 +209,10 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
                               terminated or truncated, nearest)
         if self.render_mode is not None:
             self._trajectory.append((pose.x, pose.y))
-        obs = build_observation(cfg, transition.scan, *self._believed(transition), v, w)
         info = self._info(transition, dx, dy, success)
         if cfg.safety_margin > 0.0:
             info["margin_breach"] = breach
-        return obs, reward, terminated, truncated, info
+        return reward, terminated, truncated, info
 
     def _breaches_margin(self, scan: np.ndarray) -> bool:
         """Whether a return lies within ``safety_margin`` of the footprint.

@@ -22,7 +22,8 @@ import numpy as np
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.sim.geometry import Pose2D
 
-__all__ = ["GOAL_SCALE", "NUM_BEAMS", "OBS_SIZE", "build_observation", "observation_space"]
+__all__ = ["GOAL_SCALE", "NUM_BEAMS", "OBS_SIZE", "build_observation", "fill_goal_action",
+           "observation_space", "scale_scans"]
 
 NUM_BEAMS = 720
 OBS_SIZE = NUM_BEAMS + 2 + 2
@@ -60,13 +61,29 @@ def build_observation(config: EnvConfig, scan: np.ndarray, pose: Pose2D, dx: flo
         float32 (724,), laid out as the module docstring's table.
     """
     obs = np.empty(OBS_SIZE, dtype=np.float32)
-    beams = obs[:NUM_BEAMS]
+    scale_scans(config, scan, obs)
+    fill_goal_action(config, obs, pose, dx, dy, v, w)
+    return obs
+
+
+def scale_scans(config: EnvConfig, scans: np.ndarray, out: np.ndarray) -> None:
+    """Write the beam entries of observations: ``out[..., :720]`` from ``scans`` [..., 720].
+
+    Elementwise, so the vector env scales all its robots' scans in one call and each row is
+    what :func:`build_observation` gives for that scan.
+    """
+    beams = out[..., :NUM_BEAMS]
     # fmin, not minimum: NaN and +inf (a driver's "no return") read as laser_clip; then -inf
     # (and any negative range) reads as 0, so no NaN or inf ever reaches the network.
-    np.fmin(scan, config.laser_clip, out=beams)
+    np.fmin(scans, config.laser_clip, out=beams)
     np.maximum(beams, 0.0, out=beams)
     beams *= 2.0 / config.laser_clip
     beams -= 1.0
+
+
+def fill_goal_action(config: EnvConfig, obs: np.ndarray, pose: Pose2D, dx: float, dy: float,
+                     v: float, w: float) -> None:
+    """Write the goal and last-action entries (720..723) of one observation (module table)."""
     c, s = math.cos(pose.yaw), math.sin(pose.yaw)
     obs[NUM_BEAMS] = (c * dx + s * dy) / GOAL_SCALE - 1.0
     obs[NUM_BEAMS + 1] = (c * dy - s * dx) / GOAL_SCALE - 1.0
@@ -74,4 +91,3 @@ def build_observation(config: EnvConfig, scan: np.ndarray, pose: Pose2D, dx: flo
     w_bias, w_scale = 0.5 * (config.max_w + config.min_w), 0.5 * (config.max_w - config.min_w)
     obs[NUM_BEAMS + 2] = (v - v_bias) / v_scale
     obs[NUM_BEAMS + 3] = (w - w_bias) / w_scale
-    return obs

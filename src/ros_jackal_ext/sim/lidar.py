@@ -16,16 +16,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from ros_jackal_ext.config import spec
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.sim.collision import CompiledWorld
 from ros_jackal_ext.sim.geometry import Pose2D
 
-__all__ = ["LidarConfig", "cast_scan", "sensor_pose"]
+__all__ = ["LidarConfig", "cast_many", "cast_scan", "mount_point", "sensor_pose"]
 
 
 @dataclass(frozen=True)
@@ -86,9 +87,20 @@ class LidarConfig:
 
 def sensor_pose(pose: Pose2D, lidar: LidarConfig) -> Pose2D:
     """The sensor's pose in the world frame, from the robot's."""
-    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
-    return Pose2D(pose.x + c * lidar.mount_x - s * lidar.mount_y,
-                  pose.y + s * lidar.mount_x + c * lidar.mount_y, pose.yaw)
+    x, y = mount_point(pose.x, pose.y, pose.yaw, lidar.mount_x, lidar.mount_y)
+    return Pose2D(x, y, pose.yaw)
+
+
+@njit(cache=True)
+def mount_point(x: float, y: float, yaw: float, mount_x: float, mount_y: float
+                ) -> tuple[float, float]:
+    """The world point of a mount at (mount_x, mount_y) in the frame of the robot at (x, y, yaw).
+
+    One function for :func:`sensor_pose` and :func:`cast_many`, so a batched scan starts where
+    the single one does, bit for bit.
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    return x + c * mount_x - s * mount_y, y + s * mount_x + c * mount_y
 
 
 def cast_scan(compiled: CompiledWorld, pose: Pose2D, lidar: LidarConfig) -> np.ndarray:
@@ -240,3 +252,28 @@ def cast(ox: float, oy: float, yaw: float, angle_min: float, inc: float, range_m
             rel_hi = rel_lo + 2.0 * half
         _fill(ox, oy, c, s, angle_min, inc, range_min, inside, rel_lo, rel_hi, d - q[2], q,
               False, beam_cos, beam_sin, out)
+
+
+@njit(cache=True, parallel=True)
+def cast_many(states: Any, active: np.ndarray, mount_x: float, mount_y: float,
+              angle_min: float, inc: float, range_min: float, range_max: float, boxes: Any,
+              cylinders: Any, beam_cos: np.ndarray, beam_sin: np.ndarray, ranges: np.ndarray,
+              out: np.ndarray) -> None:
+    """Scan for every active robot ``i`` in one call, the robots spread over the cores.
+
+    ``states``, ``boxes`` and ``cylinders`` are numba typed lists: robot ``i``'s state array
+    (x, y, yaw first) and the shapes its laser sees (each robot may be in its own world, with
+    its own moving obstacles). Each robot's ranges are :func:`cast`'s from :func:`mount_point`
+    (float64 into ``ranges[i]``), written as float32 into ``out[i]``, exactly as a
+    ``Simulator.scan`` of that robot returns them.
+    """
+    for k in prange(active.shape[0]):
+        i = np.int64(k)  # prange counts in uint64, which typed lists take only with a warning
+        if not active[i]:
+            continue
+        state, row = states[i], ranges[i]
+        sx, sy = mount_point(state[0], state[1], state[2], mount_x, mount_y)
+        cast(sx, sy, state[2], angle_min, inc, range_min, range_max, boxes[i], cylinders[i],
+             beam_cos, beam_sin, row)
+        for j in range(row.shape[0]):
+            out[i, j] = row[j]

@@ -18,12 +18,15 @@ pressed against a wall is one event. A teleport does not count as an event.
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
+from numba import njit, prange, types
+from numba.core import config as numba_config
+from numba.typed import List
 
 from ros_jackal_ext.errors import SimulatorError
 from ros_jackal_ext.sim.collision import (
@@ -35,9 +38,9 @@ from ros_jackal_ext.sim.collision import (
 from ros_jackal_ext.sim.dynamic import DynamicField, DynamicObstacle, ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World, wrap_angle
 from ros_jackal_ext.sim.kinematics import JackalConfig, arc, limit_command, num_substeps, ramp
-from ros_jackal_ext.sim.lidar import LidarConfig, cast, sensor_pose
+from ros_jackal_ext.sim.lidar import LidarConfig, cast, cast_many, sensor_pose
 
-__all__ = ["Simulator", "StepInfo"]
+__all__ = ["Simulator", "SimulatorBatch", "StepInfo", "advance_many"]
 
 _BISECTIONS = 18
 """Contact search depth: a 0.02 m sub-step move is located to 0.02 / 2**18 < 1e-7 m."""
@@ -161,6 +164,24 @@ class Simulator:
 
     def step(self, v_cmd: float, w_cmd: float, dt: float = 0.2) -> StepInfo:
         """Drive with command (v_cmd m/s, w_cmd rad/s) for ``dt`` seconds."""
+        v_target, w_target, n_sub = self._targets(v_cmd, w_cmd, dt)
+        if self._dynamic is not None:
+            collided, new_contacts = self._dynamic.advance(self._state, v_target, w_target,
+                                                           n_sub, dt / n_sub, self._params)
+            return self._account(dt, collided, new_contacts)
+        collided, new_contacts = advance(self._state, v_target, w_target, n_sub, dt / n_sub,
+                                         self._params, self.compiled_world.boxes,
+                                         self.compiled_world.box_radii,
+                                         self.compiled_world.cylinders, self._box_ids,
+                                         self._cyl_ids)
+        return self._account(dt, bool(collided), int(new_contacts))
+
+    def _targets(self, v_cmd: float, w_cmd: float, dt: float) -> tuple[float, float, int]:
+        """Validate a command and return its clipped twist and sub-step count (step's first half).
+
+        :class:`SimulatorBatch` runs the halves around its batched kernel, so a batched step is
+        this class's step.
+        """
         if not (math.isfinite(v_cmd) and math.isfinite(w_cmd)):
             msg = f"expected finite velocities, got ({v_cmd!r}, {w_cmd!r})"
             raise SimulatorError(msg, where="Simulator.step", field="v_cmd, w_cmd")
@@ -168,21 +189,13 @@ class Simulator:
             msg = f"expected a finite dt > 0 s, got {dt!r}"
             raise SimulatorError(msg, where="Simulator.step", field="dt")
         v_target, w_target = limit_command(float(v_cmd), float(w_cmd), self.robot)
-        n_sub = num_substeps(dt, self.robot.substep)
-        if self._dynamic is not None:
-            collided, new_contacts = self._dynamic.advance(self._state, v_target, w_target,
-                                                           n_sub, dt / n_sub, self._params)
-            self._time += dt
-            self._collision_count += new_contacts
-            return StepInfo(collided, new_contacts)
-        collided, new_contacts = advance(self._state, v_target, w_target, n_sub, dt / n_sub,
-                                         self._params, self.compiled_world.boxes,
-                                         self.compiled_world.box_radii,
-                                         self.compiled_world.cylinders, self._box_ids,
-                                         self._cyl_ids)
+        return v_target, w_target, num_substeps(dt, self.robot.substep)
+
+    def _account(self, dt: float, collided: bool, new_contacts: int) -> StepInfo:
+        """Book a step's time and contact events (step's second half)."""
         self._time += dt
         self._collision_count += new_contacts
-        return StepInfo(bool(collided), int(new_contacts))
+        return StepInfo(collided, new_contacts)
 
     def scan(self) -> np.ndarray:
         """The LiDAR ranges now: float32 (num_beams,), metres, misses read range_max."""
@@ -248,6 +261,154 @@ class Simulator:
             msg = f"expected a dynamic obstacle name, got {name!r} (there are none)"
             raise SimulatorError(msg, where="Simulator.move_dynamic_obstacle", field="name")
         self._dynamic.move(name, pose, self._state, self._params)
+
+
+_STATE = types.Array(types.float64, 1, "C")
+_SHAPES = types.Array(types.float64, 2, "C", readonly=True)
+_RADII = types.Array(types.float64, 1, "C", readonly=True)
+_IDS = types.Array(types.int64, 1, "C")
+
+
+class SimulatorBatch:
+    """N simulators, one per robot, stepped and scanned together: the vector env's robots.
+
+    :meth:`step` is, for every robot, ``sim.step(v, w, dt)`` then ``sim.scan()``, bit for bit,
+    with the work of all robots in one numba call each, spread over the cores: the static
+    robots' collision-checked motion (:func:`advance_many`, :func:`advance` per robot) and
+    every robot's scan (:func:`~ros_jackal_ext.sim.lidar.cast_many`). A robot with moving
+    obstacles advances through its own ``DynamicField`` (one call each: its kernel keeps its
+    state in the field).
+
+    The kernels read each robot's arrays through numba typed lists, which :meth:`bind` fills:
+    bind robot ``i`` after every teleport or scenario change of its simulator (a reset may
+    switch world or rebuild the moving obstacles). Only a perfect simulator can be bound
+    (:meth:`batchable`): noise and imperfections draw from per-simulator generators in Python.
+
+    Args:
+        size: number of robots.
+        lidar: the laser every bound simulator has.
+    """
+
+    def __init__(self, size: int, lidar: LidarConfig) -> None:
+        _prefer_workqueue()
+        self.lidar = lidar
+        self._sims: list[Simulator | None] = [None] * size
+        angles = lidar.angles()
+        self._beam_cos, self._beam_sin = np.cos(angles), np.sin(angles)
+        self._ranges = np.empty((size, lidar.num_beams), dtype=np.float64)
+        self.scans = np.zeros((size, lidar.num_beams), dtype=np.float32)
+        """float32 (size, num_beams): each active robot's scan after the last step."""
+        self.collided = np.zeros(size, dtype=np.bool_)
+        """Each robot touched an obstacle during the last step."""
+        self.new_contacts = np.zeros(size, dtype=np.int64)
+        """Each robot's new contact events during the last step."""
+        self._v = np.zeros(size)
+        self._w = np.zeros(size)
+        self._n_sub = np.zeros(size, dtype=np.int64)
+        self._h = np.zeros(size)
+        self._static = np.zeros(size, dtype=np.bool_)
+        self._scanned = np.zeros(size, dtype=np.bool_)
+        self._lists = {name: List.empty_list(kind) for name, kind in (
+            ("states", _STATE), ("params", _STATE), ("boxes", _SHAPES), ("radii", _RADII),
+            ("cylinders", _SHAPES), ("seen_boxes", _SHAPES), ("seen_cylinders", _SHAPES),
+            ("box_ids", _IDS), ("cyl_ids", _IDS))}
+        placeholders = {"states": np.zeros(6), "params": np.zeros(6), "radii": np.zeros(0),
+                        "box_ids": np.zeros(0, dtype=np.int64),
+                        "cyl_ids": np.zeros(0, dtype=np.int64)}
+        for name, items in self._lists.items():  # unbound robots: never read by the kernels
+            for _ in range(size):
+                items.append(placeholders.get(name, np.zeros((0, 6))))
+
+    @staticmethod
+    def batchable(sim: Simulator) -> bool:
+        """Whether ``sim`` can be bound: no LiDAR noise and no imperfections applied."""
+        return sim.lidar.noise_std == 0.0 and getattr(sim, "imperfections", None) is None
+
+    def bind(self, i: int, sim: Simulator) -> None:
+        """Make ``sim`` robot ``i``'s simulator, as it is now (its arrays, its moving obstacles).
+
+        Raises:
+            SimulatorError: ``sim`` is not :meth:`batchable` or has another laser.
+        """
+        if not self.batchable(sim) or sim.lidar != self.lidar:
+            msg = "expected a simulator without noise or imperfections and the batch's laser"
+            raise SimulatorError(msg, where="SimulatorBatch.bind", field="sim")
+        self._sims[i] = sim
+        world, field = sim.compiled_world, sim._dynamic
+        seen = field if field is not None else world
+        lists = self._lists
+        lists["states"][i], lists["params"][i] = sim._state, sim._params
+        lists["boxes"][i], lists["radii"][i] = world.boxes, world.box_radii
+        lists["cylinders"][i] = world.cylinders
+        lists["seen_boxes"][i], lists["seen_cylinders"][i] = seen.boxes, seen.cylinders
+        lists["box_ids"][i], lists["cyl_ids"][i] = sim._box_ids, sim._cyl_ids
+        self._static[i] = field is None
+
+    def step(self, v_cmd: np.ndarray, w_cmd: np.ndarray, dt: float, active: np.ndarray) -> None:
+        """Step and scan the ``active`` robots (bool (size,)) with (v_cmd, w_cmd) for ``dt`` s.
+
+        Fills :attr:`collided`, :attr:`new_contacts` and :attr:`scans` for them.
+
+        Raises:
+            SimulatorError: an active robot is unbound, or a command or ``dt`` is not finite.
+        """
+        static = self._static & active
+        for i in np.flatnonzero(active):
+            sim = self._sims[i]
+            if sim is None:
+                msg = f"expected a simulator bound for robot {i}, got none"
+                raise SimulatorError(msg, where="SimulatorBatch.step", field="active")
+            if not static[i]:
+                info = sim.step(float(v_cmd[i]), float(w_cmd[i]), dt)
+                self.collided[i], self.new_contacts[i] = info
+                continue
+            self._v[i], self._w[i], n_sub = sim._targets(v_cmd[i], w_cmd[i], dt)
+            self._n_sub[i], self._h[i] = n_sub, dt / n_sub
+        lists = self._lists
+        advance_many(lists["states"], self._v, self._w, self._n_sub, self._h, lists["params"],
+                     lists["boxes"], lists["radii"], lists["cylinders"], lists["box_ids"],
+                     lists["cyl_ids"], static, self.collided, self.new_contacts)
+        for i in np.flatnonzero(static):
+            sim = self._sims[i]
+            assert sim is not None  # checked above
+            sim._account(dt, bool(self.collided[i]), int(self.new_contacts[i]))
+        lidar = self.lidar
+        cast_many(lists["states"], active, lidar.mount_x, lidar.mount_y, lidar.angle_min,
+                  lidar.angle_increment, lidar.range_min, lidar.range_max,
+                  lists["seen_boxes"], lists["seen_cylinders"], self._beam_cos, self._beam_sin,
+                  self._ranges, self.scans)
+
+
+def _prefer_workqueue() -> None:
+    """Use numba's workqueue threading layer for the batch unless the user picked a layer.
+
+    The OpenMP layer's workers spin after each parallel call, while the Python thread runs the
+    per-robot logic between the batch's kernel calls: on 2 cores the spinning worker takes the
+    Python thread's core (at N = 64 on a loaded 2-core machine, 250 against 40 us per robot for
+    the scans). The setting only counts before the process's first parallel call.
+    """
+    # numba.core.config sets its attributes at import, from the environment: no stubs know them
+    layer = numba_config.THREADING_LAYER  # type: ignore[attr-defined]
+    if "NUMBA_THREADING_LAYER" not in os.environ and layer == "default":
+        numba_config.THREADING_LAYER = "workqueue"  # type: ignore[attr-defined]
+
+
+@njit(cache=True, parallel=True)
+def advance_many(states: Any, v_target: np.ndarray, w_target: np.ndarray, n_sub: np.ndarray,
+                 h: np.ndarray, params: Any, boxes: Any, box_radii: Any, cylinders: Any,
+                 box_ids: Any, cyl_ids: Any, active: np.ndarray, collided: np.ndarray,
+                 new_contacts: np.ndarray) -> None:
+    """:func:`advance` for every active robot ``i`` (its arrays are item ``i`` of the lists).
+
+    The robots' results go to ``collided[i]`` and ``new_contacts[i]``; the robots are spread
+    over the cores.
+    """
+    for k in prange(active.shape[0]):
+        i = np.int64(k)  # prange counts in uint64, which typed lists take only with a warning
+        if active[i]:
+            hit, new = advance(states[i], v_target[i], w_target[i], n_sub[i], h[i], params[i],
+                               boxes[i], box_radii[i], cylinders[i], box_ids[i], cyl_ids[i])
+            collided[i], new_contacts[i] = hit, new
 
 
 @njit(cache=True)

@@ -1,0 +1,129 @@
+"""The native vector env (envs/vector.py) against gymnasium's SyncVectorEnv over single envs."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode, SyncVectorEnv, VectorEnv
+
+import ros_jackal_ext  # noqa: F401  (registers the envs)
+from ros_jackal_ext.envs.vector import MotionControlContinuousLaserVector
+from ros_jackal_ext.errors import ConfigError
+
+ENV_ID = "ros_jackal_ext/MotionControlContinuousLaser-v0"
+# Short episodes over four worlds: many resets, world switches, successes and collisions.
+EASY: dict[str, Any] = {"worlds": ["world_0", "world_3", "world_7", "world_12"],
+                        "max_step": 60, "task_min_distance": 2.0, "task_max_distance": 4.0}
+
+
+def _make_vec(num_envs: int, **kwargs: Any) -> VectorEnv:
+    env = gym.make_vec(ENV_ID, num_envs=num_envs, vectorization_mode="vector_entry_point",
+                       **kwargs)
+    assert isinstance(env, VectorEnv)
+    return env
+
+
+def _assert_infos_equal(ours: dict[str, Any], theirs: dict[str, Any], where: str) -> None:
+    assert sorted(ours) == sorted(theirs), where
+    for key, value in theirs.items():
+        if isinstance(value, dict):
+            _assert_infos_equal(ours[key], value, f"{where}[{key}]")
+            continue
+        assert ours[key].dtype == value.dtype, f"{where}[{key}]"
+        assert np.array_equal(ours[key], value), f"{where}[{key}]"
+
+
+@pytest.mark.parametrize("extra", [{}, {"dynamic_obstacles": 4}], ids=["static", "dynamic"])
+def test_matches_sync_vector_env_step_for_step(extra: dict[str, Any]) -> None:
+    """2,000 steps of 6 robots: obs, rewards, flags and infos equal SyncVectorEnv's bit for bit."""
+    kwargs = {**EASY, **extra}
+    num_envs, steps = 6, 2000
+    ours = _make_vec(num_envs, **kwargs)
+    theirs = SyncVectorEnv([lambda: gym.make(ENV_ID, **kwargs) for _ in range(num_envs)])
+    assert theirs.metadata["autoreset_mode"] == ours.metadata["autoreset_mode"]
+    obs, info = ours.reset(seed=7)
+    ref_obs, ref_info = theirs.reset(seed=7)
+    assert np.array_equal(obs, ref_obs)
+    _assert_infos_equal(info, ref_info, "reset")
+    rng = np.random.default_rng(3)
+    space = ours.action_space
+    assert isinstance(space, gym.spaces.Box)
+    low, high = space.low, space.high
+    ends = successes = 0
+    for step in range(steps):
+        # 10 % beyond the box each side: the clipping is part of what must match
+        span = high - low
+        actions = rng.uniform(low - 0.1 * span, high + 0.1 * span).astype(np.float32)
+        got = ours.step(actions)
+        want = theirs.step(actions)
+        for name, a, b in zip(("obs", "reward", "terminated", "truncated"), got[:4], want[:4],
+                              strict=True):
+            assert a.dtype == b.dtype, f"step {step}: {name}"
+            assert np.array_equal(a, b), f"step {step}: {name}"
+        _assert_infos_equal(got[4], want[4], f"step {step}")
+        ends += int(np.sum(got[2] | got[3]))
+        successes += int(np.sum(got[4].get("success", np.zeros(1, bool)) & got[2]))
+    ours.close()
+    theirs.close()
+    assert ends > 100  # many autoresets were compared
+    assert successes > 0
+
+
+def test_spaces_and_metadata() -> None:
+    env = _make_vec(3, **EASY)
+    single = gym.make(ENV_ID, **EASY)
+    assert isinstance(env.unwrapped, MotionControlContinuousLaserVector)
+    assert env.num_envs == 3
+    assert env.single_observation_space == single.observation_space
+    assert env.single_action_space == single.action_space
+    assert env.observation_space.shape == (3, 724)
+    assert env.action_space.shape == (3, 2)
+    assert env.observation_space.dtype == env.action_space.dtype == np.float32
+    assert env.metadata["autoreset_mode"] is AutoresetMode.NEXT_STEP
+    obs, _ = env.reset(seed=0)
+    assert obs.dtype == np.float32
+    assert obs in env.observation_space
+    obs, reward, terminated, truncated, _ = env.step(env.action_space.sample())
+    assert obs in env.observation_space
+    assert reward.shape == terminated.shape == truncated.shape == (3,)
+    assert reward.dtype == np.float64
+    assert terminated.dtype == truncated.dtype == np.bool_
+    env.close()
+
+
+def test_reset_seeds_like_sync() -> None:
+    """A list of seeds, and an int s (robot i gets s + i), reproduce the same first obs."""
+    env = MotionControlContinuousLaserVector(2, **EASY)
+    by_int, _ = env.reset(seed=5)
+    by_list, _ = env.reset(seed=[5, 6])
+    assert np.array_equal(by_int, by_list)
+    with pytest.raises(ConfigError, match="seed"):
+        env.reset(seed=[1])
+
+
+@pytest.mark.parametrize(("kwargs", "field"), [
+    ({"num_envs": 0}, "num_envs"),
+    ({"num_envs": -3}, "num_envs"),
+    ({"num_envs": 2, "speed_limit": 3}, "speed_limit"),
+    ({"num_envs": 2, "worlds": ["world_0", "no_such_world"]}, "worlds"),
+    ({"num_envs": 2, "world_name": "no_such_world"}, "world_name"),
+    ({"num_envs": 2, "backend": "ros"}, "backend"),
+    ({"num_envs": 2, "render_mode": "rgb_array"}, "render_mode"),
+])
+def test_bad_input_is_one_line_naming_the_argument(kwargs: dict[str, Any], field: str) -> None:
+    num_envs = kwargs.pop("num_envs")
+    with pytest.raises(ConfigError) as err:
+        _make_vec(num_envs, **kwargs)
+    assert err.value.field == field
+    assert "\n" not in str(err.value)
+    assert field in str(err.value)
+
+
+def test_bad_action_shape() -> None:
+    env = _make_vec(2, **EASY)
+    env.reset(seed=0)
+    with pytest.raises(ConfigError, match="actions"):
+        env.step(np.zeros((3, 2), dtype=np.float32))
