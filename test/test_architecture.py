@@ -91,6 +91,12 @@ def test_nothing_below_evaluation_imports_it():
                   for d in deps if _area(d) == "evaluation") == []
 
 
+def test_training_imports_nothing_from_evaluation():
+    """One direction between the two: evaluation may read a run (model cards), not the reverse."""
+    assert sorted(f"{m} imports {d}" for m, deps in GRAPH.items() if _area(m) == "training"
+                  for d in deps if _area(d) == "evaluation") == []
+
+
 def test_the_base_modules_import_only_each_other():
     assert _violations(BASE, set()) == []
 

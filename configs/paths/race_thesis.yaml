@@ -28,7 +28,7 @@
 # numbers (Table 4.5 path 1: 33.53 m would need d_opt < 8.38, but path 1 >= 9.86).
 # Each path: start and goal >= 0.87 m from every surface, the start faces the goal, shapes like
 # the thesis's descriptions (direct routes 1, 3, 5, 6, 7, 9; routes round a wall end 2, 8, 10).
-# optimal_distance: evaluation.optimal (0.333 m disk), recomputed by
+# optimal_distance: sim.optimal (0.333 m disk), recomputed by
 # test/evaluation/test_race_thesis_paths.py.
 world: race  # default world of every path
 clearance: 0.333  # m, robot disk radius of optimal_distance
@@ -37,49 +37,49 @@ paths:
     description: "direct route across the track south of the dividers (thesis: 19.73 m driven, 100)"
     start: [6.670, -2.500, -3.013]  # x m, y m, yaw rad
     goal: [-7.492, -4.327]  # x m, y m
-    optimal_distance: 14.290  # m, evaluation.optimal
+    optimal_distance: 14.290  # m, sim.optimal
   - name: path_2
     description: "out of the lower lane and round the inner wall's west end (thesis: 49.44 m driven, 87.99)"
     start: [3.490, -8.240, 2.113]  # x m, y m, yaw rad
     goal: [0.589, -3.429]  # x m, y m
-    optimal_distance: 12.080  # m, evaluation.optimal
+    optimal_distance: 12.080  # m, sim.optimal
   - name: path_3
     description: "short direct route in the open north-west (thesis: 15.49 m, 100)"
     start: [-7.940, 2.460, 0.385]  # x m, y m, yaw rad
     goal: [2.049, 6.512]  # x m, y m
-    optimal_distance: 10.780  # m, evaluation.optimal
+    optimal_distance: 10.780  # m, sim.optimal
   - name: path_4
     description: "goal 3.1 m straight ahead behind the continuous lower-lane wall (thesis: failed, 59.09 m limit)"
     start: [0.579, -8.000, 1.571]  # x m, y m, yaw rad
     goal: [0.579, -4.900]  # x m, y m
-    optimal_distance: 9.850  # m, evaluation.optimal
+    optimal_distance: 9.850  # m, sim.optimal
   - name: path_5
     description: "direct route through the east area (thesis: 13.87 m, 100)"
     start: [2.920, -4.880, 1.103]  # x m, y m, yaw rad
     goal: [7.790, 4.771]  # x m, y m
-    optimal_distance: 10.810  # m, evaluation.optimal
+    optimal_distance: 10.810  # m, sim.optimal
   - name: path_6
     description: "short direct route in the north-west (thesis: 8.40 m, 100)"
     start: [-1.120, 2.750, 2.275]  # x m, y m, yaw rad
     goal: [-5.108, 7.445]  # x m, y m
-    optimal_distance: 6.160  # m, evaluation.optimal
+    optimal_distance: 6.160  # m, sim.optimal
   - name: path_7
     description: "direct diagonal route across the north-west area (thesis: 15.60 m, 100)"
     start: [-0.630, 7.700, -2.293]  # x m, y m, yaw rad
     goal: [-8.177, -0.871]  # x m, y m
-    optimal_distance: 11.420  # m, evaluation.optimal
+    optimal_distance: 11.420  # m, sim.optimal
   - name: path_8
     description: "up the central lane and round the south divider's north-east end (thesis: 16.60 m, 100)"
     start: [-2.810, -1.670, 0.376]  # x m, y m, yaw rad
     goal: [5.702, 1.692]  # x m, y m
-    optimal_distance: 12.370  # m, evaluation.optimal
+    optimal_distance: 12.370  # m, sim.optimal
   - name: path_9
     description: "direct route across the north area (thesis: 15.93 m, 100)"
     start: [-6.280, 4.170, 0.338]  # x m, y m, yaw rad
     goal: [3.710, 7.684]  # x m, y m
-    optimal_distance: 10.590  # m, evaluation.optimal
+    optimal_distance: 10.590  # m, sim.optimal
   - name: path_10
     description: "out of the lower lane's west end, north past the dividers' west ends (thesis: 30.02 m, 100)"
     start: [-0.270, -7.230, 1.933]  # x m, y m, yaw rad
     goal: [-4.014, 2.639]  # x m, y m
-    optimal_distance: 14.530  # m, evaluation.optimal
+    optimal_distance: 14.530  # m, sim.optimal

@@ -2,7 +2,7 @@ import pytest
 import shapely
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.optimal import grown_obstacles
+from ros_jackal_ext.sim.optimal import grown_obstacles
 from ros_jackal_ext.evaluation.path_sets import format_paths, load_paths, optimal_paths
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.sdf import load_world
@@ -71,4 +71,4 @@ def test_format_round_trips(tmp_path):
     out = tmp_path / "race.yaml"
     out.write_text(format_paths(paths, "header"))
     assert load_paths(out) == paths
-    assert "# m, evaluation.optimal" in out.read_text()
+    assert "# m, sim.optimal" in out.read_text()

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from ros_jackal_ext.errors import TaskSamplingError
-from ros_jackal_ext.evaluation.optimal import (
+from ros_jackal_ext.sim.optimal import (
     CIRCUMSCRIBED_RADIUS,
     INSCRIBED_RADIUS,
     VisibilityGraph,

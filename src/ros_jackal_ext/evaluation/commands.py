@@ -282,7 +282,7 @@ def _sample(args: argparse.Namespace) -> int:
     text = (f"{len(paths.paths)} random tasks ({args.count} per world): {args.min:g}-{args.max:g} "
             f"m apart, start and goal >= {args.clearance:g} m from every obstacle surface "
             "(envs.tasks.RandomTask, the training sampler), kept only if the 0.333 m robot disk "
-            "can drive them. optimal_distance: evaluation.optimal, recomputed by the tests.")
+            "can drive them. optimal_distance: sim.optimal, recomputed by the tests.")
     header = "\n".join(["Written by:", *textwrap.wrap(command, 96, subsequent_indent="  "),
                         *textwrap.wrap(text, 96)])
     atomic_write_text(args.output, format_paths(paths, header))

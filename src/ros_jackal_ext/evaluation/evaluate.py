@@ -131,7 +131,7 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
     A bag named ``<path>-run<k>.bag`` (as ``evaluate --record-bags`` names them) takes its world
     and optimal distance from ``paths_file``. Other bags need ``world``: the path is then the
     bag's name, its start the first odometry pose, and its optimal distance is computed
-    (evaluation.optimal) and written to ``DIR/paths.yaml`` beside the results. Rows are ordered
+    (sim.optimal) and written to ``DIR/paths.yaml`` beside the results. Rows are ordered
     as ``paths_file`` lists the paths, then by run; bags of other paths follow, by name
     (``path_2`` before ``path_10``).
 
@@ -146,7 +146,7 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
     """
     from ros_jackal_ext.atomic import atomic_write_text
     from ros_jackal_ext.bags.reader import read_bag
-    from ros_jackal_ext.evaluation.optimal import VisibilityGraph
+    from ros_jackal_ext.sim.optimal import VisibilityGraph
     from ros_jackal_ext.paths import resolve_world
     from ros_jackal_ext.sim.sdf import load_world
 

@@ -9,7 +9,7 @@ A file reads as a scene description::
         description: short direct route along the central corridor
         start: [-5.0, -1.25, 0.23]  # x m, y m, yaw rad
         goal: [-0.5, -0.2]          # x m, y m
-        optimal_distance: 4.621     # m, evaluation.optimal (visibility graph)
+        optimal_distance: 4.621     # m, sim.optimal (visibility graph)
 
 Unknown keys are errors that suggest the nearest valid key (difflib, via ``config.from_dict``).
 
@@ -66,7 +66,7 @@ from shapely.geometry import Point
 from ros_jackal_ext.config import from_dict, load_yaml, spec
 from ros_jackal_ext.envs.dynamic_obstacles import DynamicObstaclesSpec, parse_dynamic_obstacles
 from ros_jackal_ext.errors import ConfigError, TaskSamplingError
-from ros_jackal_ext.evaluation.optimal import (
+from ros_jackal_ext.sim.optimal import (
     CIRCUMSCRIBED_RADIUS,
     OptimalPath,
     VisibilityGraph,
@@ -179,7 +179,7 @@ def format_paths(paths: PathSet, header: str = "") -> str:
             lines.append(f"    seed: {p.seed}  # draw of the moving obstacles")
         lines += [f"    start: [{start}]  # x m, y m, yaw rad",
                   f"    goal: [{goal}]  # x m, y m",
-                  f"    optimal_distance: {p.optimal_distance:.3f}  # m, evaluation.optimal"]
+                  f"    optimal_distance: {p.optimal_distance:.3f}  # m, sim.optimal"]
     return "\n".join(lines) + "\n"
 
 

@@ -258,7 +258,7 @@ def write_result_dir(records: Sequence[RunRecord], out: str | Path, *, paths: Pa
             first, at most FIGURE_RUNS of them, so many runs stay readable.
         notes: Markdown appended to results.md (a protocol's own summary tables).
         optimal: per path name, the reference path to draw as "optimal path" (default: the
-            visibility graph's, evaluation.optimal).
+            visibility graph's, sim.optimal).
 
     Returns:
         The CSV rows, one per record.

@@ -9,8 +9,8 @@ tight passes, so the share of a 1 m band around the shortest path covered by obs
 too. Reading per-world training success against both explains which worlds hold a run back.
 
 It lives with training because its inputs do: a run config's worlds and task settings, and the
-run's TensorBoard log. It borrows the evaluation's visibility graph (``evaluation.optimal``);
-``evaluation`` itself imports nothing from ``training``. ``ros_jackal_ext difficulty`` is
+run's TensorBoard log. It uses the simulator's visibility graph (``sim.optimal``, which
+evaluation's optimal distances come from too), so training imports nothing from evaluation. ``ros_jackal_ext difficulty`` is
 registered here (:func:`add_parser`).
 """
 
@@ -65,7 +65,7 @@ def world_difficulty(world: World, config: EnvConfig, tasks: int, seed: int) -> 
     import shapely
 
     from ros_jackal_ext.envs.tasks import RandomTask
-    from ros_jackal_ext.evaluation.optimal import VisibilityGraph, grown_obstacles
+    from ros_jackal_ext.sim.optimal import VisibilityGraph, grown_obstacles
 
     sampler = RandomTask(world, min_distance=config.task_min_distance,
                          max_distance=config.task_max_distance, clearance=config.task_clearance,
