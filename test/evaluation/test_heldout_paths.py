@@ -5,9 +5,9 @@ import math
 import pytest
 import shapely
 
-from ros_jackal_ext.sim.optimal import CIRCUMSCRIBED_RADIUS, grown_obstacles
 from ros_jackal_ext.evaluation.path_sets import SampleSpec, load_paths, optimal_paths, sample_paths
 from ros_jackal_ext.paths import resolve_world
+from ros_jackal_ext.sim.optimal import CIRCUMSCRIBED_RADIUS, grown_obstacles
 from ros_jackal_ext.sim.sdf import load_world
 
 

@@ -2,9 +2,9 @@ import pytest
 import shapely
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.sim.optimal import grown_obstacles
 from ros_jackal_ext.evaluation.path_sets import format_paths, load_paths, optimal_paths
 from ros_jackal_ext.paths import resolve_world
+from ros_jackal_ext.sim.optimal import grown_obstacles
 from ros_jackal_ext.sim.sdf import load_world
 
 

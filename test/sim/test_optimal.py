@@ -4,13 +4,13 @@ import numpy as np
 import pytest
 
 from ros_jackal_ext.errors import TaskSamplingError
+from ros_jackal_ext.sim.geometry import Box, Cylinder, World
 from ros_jackal_ext.sim.optimal import (
     CIRCUMSCRIBED_RADIUS,
     INSCRIBED_RADIUS,
     VisibilityGraph,
     optimal_path,
 )
-from ros_jackal_ext.sim.geometry import Box, Cylinder, World
 
 
 def around_two_corners(start_x, a, b, c):

@@ -146,8 +146,8 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
     """
     from ros_jackal_ext.atomic import atomic_write_text
     from ros_jackal_ext.bags.reader import read_bag
-    from ros_jackal_ext.sim.optimal import VisibilityGraph
     from ros_jackal_ext.paths import resolve_world
+    from ros_jackal_ext.sim.optimal import VisibilityGraph
     from ros_jackal_ext.sim.sdf import load_world
 
     if paths_file is None and world is None:

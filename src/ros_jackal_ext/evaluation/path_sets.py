@@ -66,12 +66,6 @@ from shapely.geometry import Point
 from ros_jackal_ext.config import from_dict, load_yaml, spec
 from ros_jackal_ext.envs.dynamic_obstacles import DynamicObstaclesSpec, parse_dynamic_obstacles
 from ros_jackal_ext.errors import ConfigError, TaskSamplingError
-from ros_jackal_ext.sim.optimal import (
-    CIRCUMSCRIBED_RADIUS,
-    OptimalPath,
-    VisibilityGraph,
-    grown_obstacles,
-)
 from ros_jackal_ext.paths import (
     configs_dir,
     package_root,
@@ -80,6 +74,12 @@ from ros_jackal_ext.paths import (
     resolve_world,
 )
 from ros_jackal_ext.sim.geometry import Bounds, Box, Pose2D, World
+from ros_jackal_ext.sim.optimal import (
+    CIRCUMSCRIBED_RADIUS,
+    OptimalPath,
+    VisibilityGraph,
+    grown_obstacles,
+)
 
 __all__ = ["CORRIDOR_SEED", "CORRIDOR_SPEC", "HELDOUT_DYNAMIC_SEED", "HELDOUT_SPEC", "PathSet",
            "SampleSpec", "TestPath", "add_parser", "corridor_paths", "corridor_world",

@@ -10,8 +10,8 @@ too. Reading per-world training success against both explains which worlds hold 
 
 It lives with training because its inputs do: a run config's worlds and task settings, and the
 run's TensorBoard log. It uses the simulator's visibility graph (``sim.optimal``, which
-evaluation's optimal distances come from too), so training imports nothing from evaluation. ``ros_jackal_ext difficulty`` is
-registered here (:func:`add_parser`).
+evaluation's optimal distances come from too), so training imports nothing from evaluation.
+``ros_jackal_ext difficulty`` is registered here (:func:`add_parser`).
 """
 
 from __future__ import annotations
