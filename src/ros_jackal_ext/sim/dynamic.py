@@ -1,6 +1,6 @@
 """Dynamic obstacles: boxes and cylinders that move, appear and disappear, inside the sim step.
 
-Three motions (``DynamicObstacle.motion``):
+Four motions (``DynamicObstacle.motion``):
 
 * ``waypoints``: Gazebo's actor script, a trajectory of (time, x, y, yaw) waypoints, linear in
   time between them (yaw the shorter way round), optionally looping and delayed by
@@ -11,6 +11,11 @@ Three motions (``DynamicObstacle.motion``):
 * ``random_walk``: constant speed, the heading turning at a rate redrawn uniformly in
   [-turn_rate, turn_rate] every :data:`RANDOM_WALK_HOLD_S` seconds from the obstacle's own
   seeded generator; it bounces like ``bounce``.
+* ``keyframes``: Gazebo classic's ``common::PoseAnimation`` as ``Entity::SetAnimation`` plays
+  it (DynaBARN's plugins, sim/gazebo_plugins.py): keyframes (time, x, y) in the world frame,
+  a Catmull-Rom spline through them (tension 0, uniform in each segment's time), looping with
+  period ``length``; see :func:`_keyframes` and docs/dynamic.md "DynaBARN". Not drawn by the
+  env (:data:`MOTIONS`): it comes from world files.
 
 Dynamic obstacles pass through each other and through the robot (they are kinematic, like
 Gazebo's actors): a contact with the robot is a collision event like a static one, after which
@@ -47,11 +52,14 @@ from ros_jackal_ext.sim.collision import (
 from ros_jackal_ext.sim.geometry import Bounds, Pose2D, wrap_angle
 from ros_jackal_ext.sim.kinematics import arc, ramp
 
-__all__ = ["MOTIONS", "PARK_M", "RANDOM_WALK_HOLD_S", "SHAPES", "DynamicField",
-           "DynamicObstacle", "ObstacleState", "Waypoint"]
+__all__ = ["MOTIONS", "PARK_M", "RANDOM_WALK_HOLD_S", "SHAPES", "WORLD_MOTIONS", "DynamicField",
+           "DynamicObstacle", "ObstacleState", "Waypoint", "keyframe_position"]
 
-Motion = Literal["waypoints", "bounce", "random_walk"]
+Motion = Literal["waypoints", "bounce", "random_walk", "keyframes"]
 MOTIONS: tuple[str, ...] = ("waypoints", "bounce", "random_walk")
+"""The motions the env draws (``dynamic_obstacles.motion``)."""
+WORLD_MOTIONS: tuple[str, ...] = (*MOTIONS, "keyframes")
+"""Every motion an obstacle may have: ``keyframes`` only comes from world files."""
 ShapeKind = Literal["cylinder", "box"]
 SHAPES: tuple[str, ...] = ("cylinder", "box")
 RANDOM_WALK_HOLD_S = 0.5
@@ -68,8 +76,9 @@ Waypoint = tuple[float, float, float, float]
 class DynamicObstacle:
     """One moving obstacle: its shape, motion and presence windows (units m, s, rad).
 
-    ``x, y, yaw`` is the starting pose of ``bounce``/``random_walk`` (a ``waypoints`` obstacle
-    starts at its first waypoint); ``heading`` the starting direction of travel.
+    ``x, y, yaw`` is the starting pose of ``bounce``/``random_walk`` (a ``waypoints`` or
+    ``keyframes`` obstacle starts at its first point); ``heading`` the starting direction of
+    travel. A ``keyframes`` obstacle's ``waypoints`` are its keyframes (time, x, y, 0).
     """
 
     name: str
@@ -95,6 +104,8 @@ class DynamicObstacle:
     waypoints: tuple[Waypoint, ...] = ()
     loop: bool = True
     delay_start: float = 0.0
+    length: float = 0.0
+    """keyframes: the animation's length (s), its loop period (0 for the other motions)."""
     windows: tuple[tuple[float, float], ...] = ()
     """Presence windows [on, off) in seconds since the reset; empty: always present."""
     seed: int = 0
@@ -105,8 +116,8 @@ class DynamicObstacle:
         if self.shape not in SHAPES:
             msg = f"expected one of {list(SHAPES)}, got {self.shape!r}"
             raise ConfigError(msg, where=where, field="shape")
-        if self.motion not in MOTIONS:
-            msg = f"expected one of {list(MOTIONS)}, got {self.motion!r}"
+        if self.motion not in WORLD_MOTIONS:
+            msg = f"expected one of {list(WORLD_MOTIONS)}, got {self.motion!r}"
             raise ConfigError(msg, where=where, field="motion")
         for key in ("radius", "size_x", "size_y", "height"):
             value = getattr(self, key)
@@ -121,9 +132,9 @@ class DynamicObstacle:
             if getattr(self, key) < 0.0:
                 msg = f"expected a value >= 0, got {getattr(self, key)!r}"
                 raise ConfigError(msg, where=where, field=key)
-        if self.motion == "waypoints":
+        if self.motion in ("waypoints", "keyframes"):
             if not self.waypoints:
-                msg = "expected at least one waypoint for motion 'waypoints', got none"
+                msg = f"expected at least one waypoint for motion {self.motion!r}, got none"
                 raise ConfigError(msg, where=where, field="waypoints")
             times = [w[0] for w in self.waypoints]
             for i, w in enumerate(self.waypoints):
@@ -134,6 +145,11 @@ class DynamicObstacle:
                     msg = (f"expected increasing times, got {times[i]!r} after "
                            f"{times[i - 1]!r}")
                     raise ConfigError(msg, where=where, field=f"waypoints[{i}].time")
+        if self.motion == "keyframes":
+            self._check_keyframes(where)
+        elif self.length != 0.0:
+            msg = f"expected length 0 (it is the keyframes motion's period), got {self.length!r}"
+            raise ConfigError(msg, where=where, field="length")
         last = -math.inf
         for i, (on, off) in enumerate(self.windows):
             if not (math.isfinite(on) and on >= 0.0 and off > on and on >= last):
@@ -141,6 +157,23 @@ class DynamicObstacle:
                        f"{off!r})")
                 raise ConfigError(msg, where=where, field=f"windows[{i}]")
             last = off
+
+    def _check_keyframes(self, where: str) -> None:
+        """A PoseAnimation: a length > 0 holding every keyframe, no rotation, no delay."""
+        if not (math.isfinite(self.length) and self.length > 0.0):
+            msg = f"expected an animation length > 0 s for motion 'keyframes', got {self.length!r}"
+            raise ConfigError(msg, where=where, field="length")
+        for i, (t, _, _, yaw) in enumerate(self.waypoints):
+            if not 0.0 <= t <= self.length:
+                msg = f"expected a keyframe time in [0, length={self.length!r}], got {t!r}"
+                raise ConfigError(msg, where=where, field=f"waypoints[{i}].time")
+            if yaw != 0.0:
+                msg = f"expected yaw 0 (keyframe rotations are not simulated), got {yaw!r}"
+                raise ConfigError(msg, where=where, field=f"waypoints[{i}].yaw")
+        if self.delay_start != 0.0:
+            msg = (f"expected delay_start 0 (an animation starts with the world), got "
+                   f"{self.delay_start!r}")
+            raise ConfigError(msg, where=where, field="delay_start")
 
     @property
     def bounding_radius(self) -> float:
@@ -151,7 +184,7 @@ class DynamicObstacle:
 
     def start_pose(self) -> Pose2D:
         """Where the obstacle is at time 0 (before any presence rule)."""
-        if self.motion == "waypoints":
+        if self.motion in ("waypoints", "keyframes"):
             _, x, y, yaw = self.waypoints[0]
             return Pose2D(x, y, yaw)
         return Pose2D(self.x, self.y, self.yaw)
@@ -197,7 +230,9 @@ _SHAPE, _MOTION, _ROW, _R, _HX, _HY, _X, _Y, _YAW, _C, _S = range(11)
 _VX, _VY, _SPEED, _TURN_MAX, _TURN, _HOLD, _PRESENT = range(11, 18)
 _WP0, _WPN, _LOOP, _DELAY, _W0, _WN, _EX, _EY = range(18, 26)
 _AX, _AY, _CLEAR = range(26, 29)  # near-list anchor, distance it may go unchecked
-_NCOL = 29
+_LENGTH = 29  # keyframes: the animation's length
+_NCOL = 30
+_KEYFRAMES = float(WORLD_MOTIONS.index("keyframes"))
 NEAR_MARGIN_M = 1.0
 """A bouncing obstacle lists the static shapes within this of where it was listed; it relists
 after moving that far (so a step costs no scan over the whole static world)."""
@@ -205,9 +240,12 @@ after moving that far (so a step costs no scan over the whole static world)."""
 
 def _state_rows(obstacles: Sequence[DynamicObstacle]) -> tuple[np.ndarray, np.ndarray,
                                                               np.ndarray, np.ndarray]:
-    """(state, waypoints, windows, rng) arrays of the obstacles at time 0."""
+    """(state, waypoints, windows, rng) arrays of the obstacles at time 0.
+
+    A waypoint row is (t, x, y, yaw, tangent x, tangent y); the tangents are the keyframes'.
+    """
     st = np.zeros((len(obstacles), _NCOL))
-    wps: list[Waypoint] = []
+    wps: list[tuple[float, ...]] = []
     wins: list[tuple[float, float]] = []
     rows = {"box": 0, "cylinder": 0}
     rng = np.zeros(max(1, len(obstacles)), dtype=np.uint64)
@@ -215,7 +253,7 @@ def _state_rows(obstacles: Sequence[DynamicObstacle]) -> tuple[np.ndarray, np.nd
         pose = ob.start_pose()
         r = st[i]
         r[_SHAPE] = 1.0 if ob.shape == "box" else 0.0
-        r[_MOTION] = float(MOTIONS.index(ob.motion))
+        r[_MOTION] = float(WORLD_MOTIONS.index(ob.motion))
         r[_ROW] = rows[ob.shape]
         rows[ob.shape] += 1
         r[_R] = ob.bounding_radius
@@ -226,8 +264,10 @@ def _state_rows(obstacles: Sequence[DynamicObstacle]) -> tuple[np.ndarray, np.nd
             r[_VX], r[_VY] = ob.speed * math.cos(ob.heading), ob.speed * math.sin(ob.heading)
         r[_SPEED], r[_TURN_MAX] = ob.speed, ob.turn_rate
         r[_WP0], r[_WPN] = len(wps), len(ob.waypoints)
-        wps.extend(ob.waypoints)
-        r[_LOOP], r[_DELAY] = float(ob.loop), ob.delay_start
+        tangents = (_spline_tangents(ob.waypoints) if ob.motion == "keyframes"
+                    else [(0.0, 0.0)] * len(ob.waypoints))
+        wps.extend((*w, *m) for w, m in zip(ob.waypoints, tangents, strict=True))
+        r[_LOOP], r[_DELAY], r[_LENGTH] = float(ob.loop), ob.delay_start, ob.length
         r[_W0], r[_WN] = len(wins), len(ob.windows)
         wins.extend(ob.windows)
         if ob.shape == "box":  # half extents of the (fixed-yaw) box's axis-aligned bounding box
@@ -237,9 +277,45 @@ def _state_rows(obstacles: Sequence[DynamicObstacle]) -> tuple[np.ndarray, np.nd
             r[_EX] = r[_EY] = ob.radius
         rng[i] = np.uint64(ob.seed & 0xFFFFFFFFFFFFFFFF)
         r[_CLEAR] = -1.0  # list the near static shapes at the first move
-    wp_array = np.array(wps, dtype=np.float64).reshape(-1, 4)
+    wp_array = np.array(wps, dtype=np.float64).reshape(-1, 6)
     win_array = np.array(wins, dtype=np.float64).reshape(-1, 2)
     return st, wp_array, win_array, rng
+
+
+def _spline_tangents(points: Sequence[Waypoint]) -> list[tuple[float, float]]:
+    """Gazebo's position-spline tangents through the keyframes (ignition::math::Spline).
+
+    ``Spline::RecalcTangents`` with tension 0 (PoseAnimation sets none): Catmull-Rom,
+    m_i = (p_{i+1} - p_{i-1}) / 2; at the ends (p_1 - p_0) / 2 and (p_n - p_{n-1}) / 2, unless
+    the spline is closed (first and last points equal within Vector3's 1e-3 per component),
+    where m_0 = m_n = (p_1 - p_{n-1}) / 2.
+    """
+    p = [(w[1], w[2]) for w in points]
+    n = len(p)
+    if n < 2:
+        return [(0.0, 0.0)] * n
+    closed = abs(p[0][0] - p[-1][0]) <= 1e-3 and abs(p[0][1] - p[-1][1]) <= 1e-3
+
+    def half(a: tuple[float, float], b: tuple[float, float]) -> tuple[float, float]:
+        return (0.5 * (b[0] - a[0]), 0.5 * (b[1] - a[1]))
+
+    first = half(p[-2], p[1]) if closed else half(p[0], p[1])
+    last = first if closed else half(p[-2], p[-1])
+    return [first, *(half(p[i - 1], p[i + 1]) for i in range(1, n - 1)), last]
+
+
+def keyframe_position(obstacle: DynamicObstacle, t: float) -> tuple[float, float]:
+    """Where a ``keyframes`` obstacle is at sim time ``t`` (the simulator's own kernel).
+
+    Raises:
+        ConfigError: the obstacle's motion is not ``keyframes``.
+    """
+    if obstacle.motion != "keyframes":
+        msg = f"expected motion 'keyframes', got {obstacle.motion!r}"
+        raise ConfigError(msg, where=f"DynamicObstacle[{obstacle.name}]", field="motion")
+    _, wps, _, _ = _state_rows([obstacle])
+    x, y, _, _, _ = _keyframes(wps, 0, len(wps), obstacle.loop, obstacle.length, float(t))
+    return float(x), float(y)
 
 
 class DynamicField:
@@ -388,6 +464,46 @@ def _trajectory(wps: np.ndarray, k0: int, n: int, loop: bool, delay: float, t: f
     yaw = wps[k, 3] + a * _wrap(wps[k + 1, 3] - wps[k, 3])
     return (wps[k, 1] + a * (wps[k + 1, 1] - wps[k, 1]),
             wps[k, 2] + a * (wps[k + 1, 2] - wps[k, 2]), _wrap(yaw), vx, vy)
+
+
+@njit(cache=True, inline="always")
+def _keyframes(wps: np.ndarray, k0: int, n: int, loop: bool, length: float, t: float
+               ) -> tuple[float, float, float, float, float]:
+    """(x, y, yaw, vx, vy) of a Gazebo PoseAnimation at sim time t (docs/dynamic.md "DynaBARN").
+
+    ``Animation::SetTime`` wraps the time into [0, length) when looping (clamps it otherwise);
+    ``Animation::GetKeyFramesAtTime`` takes the first keyframe at or after it (lower_bound) and
+    the one before unless the time is exactly a keyframe's; ``PoseAnimation::
+    GetInterpolatedKeyFrame`` and ``Spline::Interpolate`` return keyframe i at a fraction
+    within 1e-6 of 0, keyframe i+1 within 1e-6 of 1, the last keyframe past it (there is no
+    segment to blend to), and otherwise the cubic Hermite of segment i at the fraction of its
+    time span.
+    """
+    tau = t % length if loop else min(max(t, 0.0), length)
+    last = k0 + n - 1
+    j = k0
+    while j <= last and wps[j, 0] < tau:
+        j += 1
+    i = j - 1 if j > last or (j > k0 and tau < wps[j, 0]) else j
+    if i == last or tau < wps[k0, 0]:  # past the last keyframe, or before the first: hold
+        return wps[i, 1], wps[i, 2], 0.0, 0.0, 0.0
+    span = wps[i + 1, 0] - wps[i, 0]
+    if span <= 1e-6:  # two keyframes at one time: the first one's pose
+        return wps[i, 1], wps[i, 2], 0.0, 0.0, 0.0
+    a = (tau - wps[i, 0]) / span
+    a2, a3 = a * a, a * a * a
+    h00, h10, h01, h11 = 2 * a3 - 3 * a2 + 1, a3 - 2 * a2 + a, -2 * a3 + 3 * a2, a3 - a2
+    d00, d10, d01, d11 = 6 * a2 - 6 * a, 3 * a2 - 4 * a + 1, -6 * a2 + 6 * a, 3 * a2 - 2 * a
+    p0x, p0y, m0x, m0y = wps[i, 1], wps[i, 2], wps[i, 4], wps[i, 5]
+    p1x, p1y, m1x, m1y = wps[i + 1, 1], wps[i + 1, 2], wps[i + 1, 4], wps[i + 1, 5]
+    vx = (d00 * p0x + d10 * m0x + d01 * p1x + d11 * m1x) / span
+    vy = (d00 * p0y + d10 * m0y + d01 * p1y + d11 * m1y) / span
+    if a <= 1e-6:
+        return p0x, p0y, 0.0, vx, vy
+    if a >= 1.0 - 1e-6:
+        return p1x, p1y, 0.0, vx, vy
+    return (h00 * p0x + h10 * m0x + h01 * p1x + h11 * m1x,
+            h00 * p0y + h10 * m0y + h01 * p1y + h11 * m1y, 0.0, vx, vy)
 
 
 @njit(cache=True, inline="always")
@@ -560,10 +676,14 @@ def _move(st: np.ndarray, wps: np.ndarray, wins: np.ndarray, rng: np.ndarray, t:
     for i in range(st.shape[0]):
         ox, oy, oyaw = st[i, _X], st[i, _Y], st[i, _YAW]
         moved = 0.0
-        if st[i, _MOTION] < 0.5:
+        if st[i, _MOTION] < 0.5 or st[i, _MOTION] == _KEYFRAMES:
             if follow:
-                x, y, yaw, vx, vy = _trajectory(wps, int(st[i, _WP0]), int(st[i, _WPN]),
-                                                st[i, _LOOP] > 0.5, st[i, _DELAY], t)
+                if st[i, _MOTION] < 0.5:
+                    x, y, yaw, vx, vy = _trajectory(wps, int(st[i, _WP0]), int(st[i, _WPN]),
+                                                    st[i, _LOOP] > 0.5, st[i, _DELAY], t)
+                else:
+                    x, y, yaw, vx, vy = _keyframes(wps, int(st[i, _WP0]), int(st[i, _WPN]),
+                                                   st[i, _LOOP] > 0.5, st[i, _LENGTH], t)
                 st[i, _X], st[i, _Y], st[i, _VX], st[i, _VY] = x, y, vx, vy
                 dx, dy = x - ox, y - oy
                 moved = math.sqrt(dx * dx + dy * dy)

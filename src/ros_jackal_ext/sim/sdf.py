@@ -9,16 +9,29 @@ Moving obstacles are Gazebo's own form, ``<actor>`` with a ``<script><trajectory
 ``<waypoint>`` (time, pose) and one box or cylinder collision (:func:`read_actor`,
 :func:`actor_sdf`); they load into ``World.actors`` as ``waypoints`` obstacles
 (sim/dynamic.py). A malformed script is an error, never a silent static obstacle.
+
+DynaBARN's moving cylinders are static models that a ``<plugin filename='easylibobs_<k>.so'/>``
+moves: with ``plugins=DIR`` each becomes a ``keyframes`` obstacle with the trajectory read from
+``DIR/<filename>`` (sim/gazebo_plugins.py, docs/dynamic.md "DynaBARN"); without it such a model
+is unsupported, never a cylinder standing where its ``<pose>`` says. The stock includes
+``model://ground_plane`` and ``model://sun`` hold no obstacle (a plane, a light) and are skipped.
+Gazebo (TinyXML) also accepts one malformation these files have, ``<pose frame=>`` (an
+attribute without its quoted value): :func:`_tolerated` repairs exactly that text to
+``frame=""`` (TinyXML reads the empty value) before defusedxml parses the bytes, so every other
+malformed file stays an error. Their stray backslash after ``<static>1</static>`` is
+well-formed XML, text inside ``<model>``, which Gazebo and this reader ignore.
 """
 
 from __future__ import annotations
 
 import logging
 import math
+import re
 import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 from xml.etree.ElementTree import Element, ParseError
 from xml.sax.saxutils import quoteattr
 
@@ -32,7 +45,8 @@ from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
 from ros_jackal_ext.sim.dynamic import DynamicObstacle
 from ros_jackal_ext.sim.geometry import Box, Cylinder, Shape, World
 
-__all__ = ["actor_sdf", "load_world", "read_actor", "save_world", "world_to_sdf"]
+__all__ = ["STOCK_INCLUDES", "actor_sdf", "load_world", "read_actor", "read_animated_model",
+           "save_world", "world_to_sdf"]
 
 _LOG = logging.getLogger(__name__)
 _UNSUPPORTED = ("mesh", "sphere", "polyline", "heightmap", "capsule", "ellipsoid", "image")
@@ -41,6 +55,9 @@ MAX_EXTENT_M = 10_000.0
 """Largest accepted |coordinate| and size (m): worlds are tens of metres, not a typo's 1e30."""
 MAX_WORLD_BYTES = 256 << 20
 """Largest world file read (BARN worlds are a few hundred kB)."""
+STOCK_INCLUDES = ("model://ground_plane", "model://sun")
+"""Gazebo's stock models that hold no obstacle: a plane the LiDAR never meets, a light."""
+_UNQUOTED_FRAME = re.compile(rb"<pose frame=>")
 
 
 @dataclass(frozen=True)
@@ -80,9 +97,11 @@ _IDENTITY = _pose_from_xyzrpy(0, 0, 0, 0, 0, 0)
 class _Reader:
     """Walks one parsed SDF file; collects shapes and the names of models it cannot represent."""
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, plugins: Path | None = None) -> None:
         self.path = path
+        self.plugins = plugins
         self.shapes: list[Shape] = []
+        self.moving: list[DynamicObstacle] = []  # models a plugin moves
         self.unsupported: dict[str, str] = {}  # model name -> reason
 
     def floats(self, elem: Element, tag: str, count: int) -> list[float]:
@@ -127,6 +146,11 @@ class _Reader:
     def model(self, model: Element, prefix: str, parent: _Pose, parent_static: bool,
               states: dict[str, Element]) -> None:
         name = prefix + model.get("name", "")
+        if model.find("plugin") is not None:
+            animated = read_animated_model(self, model, name)
+            if animated is not None:
+                self.moving.append(animated)
+            return
         state = states.get(name)
         static = parent_static or _flag(model, "static")
         model_pose = (self.pose(state, f"state/model[{name}]") if state is not None else None)
@@ -196,23 +220,37 @@ def _child(parent: Element, tag: str | None, leaf: str) -> Element:
     return found
 
 
-def load_world(path: str | Path, *, skip_unsupported: bool = False) -> World:
+def _tolerated(data: bytes) -> bytes:
+    """The world's bytes with the one malformation Gazebo accepts repaired: ``<pose frame=>``.
+
+    TinyXML, which Gazebo's sdformat parses with, reads an attribute's unquoted value up to the
+    tag's end, here the empty string; ``frame=""`` is that, in XML. Nothing else is changed.
+    """
+    return _UNQUOTED_FRAME.sub(b'<pose frame="">', data)
+
+
+def load_world(path: str | Path, *, skip_unsupported: bool = False,
+               plugins: str | Path | None = None) -> World:
     """Read the box and cylinder collision shapes of a Gazebo ``.world`` (SDF) file.
 
     Args:
         path: the world file.
-        skip_unsupported: drop models with mesh/sphere/... geometry, tilted shapes and
-            ``<include>``d database models with a warning instead of failing.
+        skip_unsupported: drop models with mesh/sphere/... geometry, tilted shapes,
+            ``<include>``d database models and (without ``plugins``) plugin-moved models with a
+            warning instead of failing.
+        plugins: the folder of the model plugins the world names (DynaBARN's
+            ``easylibobs_<k>.so``): their models load as moving obstacles (``World.actors``).
 
     Returns:
         The world, named after the file stem, with bounds = bounding box of the obstacles.
 
     Raises:
-        WorldError: missing or malformed file, or unsupported models (all of them are named).
+        WorldError: missing or malformed file, unsupported models (all of them are named), or a
+            plugin that is missing or not a keyframe animation (naming the model and the file).
     """
     source = Path(path)
     try:  # read first, never through the parser's open(): a FIFO would block it for good
-        root = SafeET.fromstring(read_regular_bytes(source, limit=MAX_WORLD_BYTES))
+        root = SafeET.fromstring(_tolerated(read_regular_bytes(source, limit=MAX_WORLD_BYTES)))
     except FileNotFoundError as err:
         msg = "expected an existing SDF world file, got no such file"
         raise WorldError(msg, where=source) from err
@@ -232,14 +270,15 @@ def load_world(path: str | Path, *, skip_unsupported: bool = False) -> World:
     states: dict[str, Element] = {}
     for state in world.findall("state"):
         states.update({m.get("name", ""): m for m in state.findall("model")})
-    reader = _Reader(source)
+    reader = _Reader(source, None if plugins is None else Path(plugins))
     for model in world.findall("model"):
         reader.model(model, "", _IDENTITY, False, states)
     for include in world.findall("include"):
         uri = (include.findtext("uri") or "").strip()
-        reader.unsupported[(include.findtext("name") or uri).strip()] = f"<include> of {uri}"
+        if uri not in STOCK_INCLUDES:
+            reader.unsupported[(include.findtext("name") or uri).strip()] = f"<include> of {uri}"
     actors = tuple(a for a in (read_actor(reader, actor) for actor in world.findall("actor"))
-                   if a is not None)
+                   if a is not None) + tuple(reader.moving)
     if reader.unsupported:
         listing = ", ".join(f"{name} ({why})" for name, why in sorted(reader.unsupported.items()))
         msg = (f"expected box/cylinder/plane primitives, got unsupported models: {listing}")
@@ -251,6 +290,46 @@ def load_world(path: str | Path, *, skip_unsupported: bool = False) -> World:
     boxes = tuple(s for s in reader.shapes if isinstance(s, Box))
     cylinders = tuple(s for s in reader.shapes if isinstance(s, Cylinder))
     return World(source.stem, boxes=boxes, cylinders=cylinders, source=source, actors=actors)
+
+
+def _moving_shape(reader: _Reader, elem: Element, where: str) -> dict[str, Any] | None:
+    """The one box or cylinder collision of a moving body, as DynamicObstacle keywords.
+
+    Returns None (recorded in ``reader.unsupported``) for other geometry or several collisions.
+
+    Raises:
+        WorldError: a collision off the body's origin, or a bad size.
+    """
+    collisions = [(link, c) for link in elem.findall("link") for c in link.findall("collision")]
+    geometries = [c.find("geometry") for _, c in collisions]
+    kinds = [child.tag for g in geometries if g is not None for child in g]
+    if len(collisions) != 1 or kinds not in (["box"], ["cylinder"]):
+        got = "/".join(kinds) if kinds else ("no collision" if not collisions else "no geometry")
+        if len(collisions) > 1:
+            got = f"{len(collisions)} collisions"
+        reader.unsupported.setdefault(
+            f"{where}", f"expected one box or cylinder collision, got {got}")
+        return None
+    link, collision = collisions[0]
+    cwhere = f"{where}/link[{link.get('name', '')}]/collision"
+    for part, label in ((link, f"{where}/link"), (collision, cwhere)):
+        offset = reader.pose(part, label)
+        if offset is not None and (float(np.abs(offset.pos[:2]).max()) > 1e-9 or
+                                   abs(offset.yaw) > 1e-9):
+            msg = "expected the collision at the body's origin (pose 0 0 z 0 0 0)"
+            raise WorldError(msg, where=reader.path, field=f"{label}/pose")
+    geometry = collision.find("geometry")
+    assert geometry is not None
+    if kinds == ["box"]:
+        sx, sy, sz = reader.floats(_child(geometry, "box", "size"), f"{cwhere}/box/size", 3)
+        reader.sizes([sx, sy, sz], ("box/size[x]", "box/size[y]", "box/size[z]"), cwhere)
+        return {"shape": "box", "size_x": sx, "size_y": sy, "height": sz}
+    cyl = geometry.find("cylinder")
+    assert cyl is not None
+    radius = reader.floats(_child(cyl, None, "radius"), f"{cwhere}/cylinder/radius", 1)[0]
+    length = reader.floats(_child(cyl, None, "length"), f"{cwhere}/cylinder/length", 1)[0]
+    reader.sizes([radius, length], ("cylinder/radius", "cylinder/length"), cwhere)
+    return {"shape": "cylinder", "radius": radius, "height": length}
 
 
 def read_actor(reader: _Reader, actor: Element) -> DynamicObstacle | None:
@@ -269,26 +348,9 @@ def read_actor(reader: _Reader, actor: Element) -> DynamicObstacle | None:
     name = actor.get("name", "")
     where = f"actor[{name}]"
     path = reader.path
-    collisions = [(link, c) for link in actor.findall("link") for c in link.findall("collision")]
-    geometries = [c.find("geometry") for _, c in collisions]
-    kinds = [child.tag for g in geometries if g is not None for child in g]
-    if len(collisions) != 1 or kinds not in (["box"], ["cylinder"]):
-        got = "/".join(kinds) if kinds else ("no collision" if not collisions else "no geometry")
-        if len(collisions) > 1:
-            got = f"{len(collisions)} collisions"
-        reader.unsupported.setdefault(
-            f"{where}", f"expected one box or cylinder collision, got {got}")
+    shape = _moving_shape(reader, actor, where)
+    if shape is None:
         return None
-    link, collision = collisions[0]
-    cwhere = f"{where}/link[{link.get('name', '')}]/collision"
-    for elem, label in ((link, f"{where}/link"), (collision, cwhere)):
-        offset = reader.pose(elem, label)
-        if offset is not None and (float(np.abs(offset.pos[:2]).max()) > 1e-9 or
-                                   abs(offset.yaw) > 1e-9):
-            msg = "expected the collision at the actor's origin (pose 0 0 z 0 0 0)"
-            raise WorldError(msg, where=path, field=f"{label}/pose")
-    geometry = collision.find("geometry")
-    assert geometry is not None
     script = actor.find("script")
     if script is None:
         msg = "expected <script><trajectory> waypoints (a moving obstacle), got no <script>"
@@ -324,22 +386,48 @@ def read_actor(reader: _Reader, actor: Element) -> DynamicObstacle | None:
     delay = 0.0 if delay_elem is None else reader.floats(delay_elem,
                                                           f"{where}/script/delay_start", 1)[0]
     try:
-        if kinds == ["box"]:
-            sx, sy, sz = reader.floats(_child(geometry, "box", "size"), f"{cwhere}/box/size", 3)
-            reader.sizes([sx, sy, sz], ("box/size[x]", "box/size[y]", "box/size[z]"), cwhere)
-            return DynamicObstacle(name, shape="box", size_x=sx, size_y=sy, height=sz,
-                                   motion="waypoints", waypoints=tuple(waypoints), loop=loop,
-                                   delay_start=delay)
-        cyl = geometry.find("cylinder")
-        assert cyl is not None
-        radius = reader.floats(_child(cyl, None, "radius"), f"{cwhere}/cylinder/radius", 1)[0]
-        length = reader.floats(_child(cyl, None, "length"), f"{cwhere}/cylinder/length", 1)[0]
-        reader.sizes([radius, length], ("cylinder/radius", "cylinder/length"), cwhere)
-        return DynamicObstacle(name, shape="cylinder", radius=radius, height=length,
-                               motion="waypoints", waypoints=tuple(waypoints), loop=loop,
-                               delay_start=delay)
+        return DynamicObstacle(name, motion="waypoints", waypoints=tuple(waypoints), loop=loop,
+                               delay_start=delay, **shape)
     except ConfigError as err:  # e.g. a negative delay_start
         raise WorldError(str(err), where=path, field=where) from err
+
+
+def read_animated_model(reader: _Reader, model: Element, name: str) -> DynamicObstacle | None:
+    """A model whose one ``<plugin>`` animates it (DynaBARN) -> a ``keyframes`` DynamicObstacle.
+
+    Gazebo's ``Entity::UpdateAnimation`` sets the model's world pose to the animation's pose
+    every step, so the model's ``<pose>`` (and static flag) no longer matter, only its one box
+    or cylinder collision. Returns None, recorded as unsupported, without ``reader.plugins``.
+
+    Raises:
+        WorldError: several plugins, a file name with directories, or a plugin that is missing
+            or not a keyframe animation: one line naming the world, the model and the plugin.
+    """
+    where = f"model[{name}]"
+    elems = model.findall("plugin")
+    filename = elems[0].get("filename", "")
+    if len(elems) != 1 or not filename or Path(filename).name != filename:
+        got = f"{len(elems)} plugins" if len(elems) != 1 else f"filename={filename!r}"
+        msg = f"expected one <plugin filename='NAME.so'> (a file name, no folders), got {got}"
+        raise WorldError(msg, where=reader.path, field=f"{where}/plugin")
+    if reader.plugins is None:
+        reader.unsupported.setdefault(
+            name, f"moved by plugin {filename} (needs plugins=DIR, --plugins DIR)")
+        return None
+    shape = _moving_shape(reader, model, where)
+    if shape is None:
+        return None
+    from ros_jackal_ext.sim.gazebo_plugins import read_plugin
+
+    plugin = reader.plugins / filename
+    try:
+        animation = read_plugin(plugin)
+        return DynamicObstacle(
+            name, motion="keyframes", loop=animation.loop, length=animation.length,
+            waypoints=tuple((k.time, k.x, k.y, 0.0) for k in animation.keyframes), **shape)
+    except (WorldError, ConfigError) as err:
+        msg = f"plugin {plugin}: {err.message}"
+        raise WorldError(msg, where=reader.path, field=where) from err
 
 
 _HEADER = """<?xml version="1.0"?>
