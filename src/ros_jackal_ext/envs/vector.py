@@ -37,7 +37,7 @@ from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.simulator import SimulatorBatch
 
-__all__ = ["MotionControlContinuousLaserVector"]
+__all__ = ["MotionControlContinuousLaserVector", "batch_infos"]
 
 _WHERE = "MotionControlContinuousLaserVector"
 _SINGLE_ONLY = ("backend", "ros_options")
@@ -109,15 +109,15 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
             if len(seeds) != self.num_envs:
                 msg = f"expected {self.num_envs} seeds, got {len(seeds)}"
                 raise ConfigError(msg, where=f"{_WHERE}.reset", field="seed")
-        infos: dict[str, Any] = {}
+        infos = []
         for i, env in enumerate(self.envs):
             obs, info = env.reset(seed=seeds[i], options=options)
             self._start_episode(i, obs)
-            infos = self._add_info(infos, info, i)
+            infos.append(info)
         self._autoreset[:] = False
         self._terminations[:] = False
         self._truncations[:] = False
-        return self._obs.copy(), infos
+        return self._obs.copy(), batch_infos(infos)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, dict[str, Any]]:
@@ -134,7 +134,7 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
         batch, dt = self._batch, self.config.time_step
         batch.step(commands[0], commands[1], dt, driven)
         scale_scans(self.config, batch.scans, self._obs)  # other robots' rows are rewritten
-        infos: dict[str, Any] = {}
+        infos = []
         for i, env in enumerate(self.envs):
             if resetting[i]:
                 obs, info = env.reset()
@@ -147,10 +147,10 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
                 self._obs[i] = obs
             self._rewards[i] = reward
             self._terminations[i], self._truncations[i] = terminated, truncated
-            infos = self._add_info(infos, info, i)
+            infos.append(info)
         self._autoreset = self._terminations | self._truncations
         return (self._obs.copy(), self._rewards.copy(), self._terminations.copy(),
-                self._truncations.copy(), infos)
+                self._truncations.copy(), batch_infos(infos))
 
     def close_extras(self, **kwargs: Any) -> None:
         """Close every robot's env (and so its simulators)."""
@@ -196,3 +196,39 @@ def _check_worlds(worlds: Sequence[str], field: str) -> None:
             msg = f"expected a shipped world name (world list) or a .world file, got {world!r}"
             raise ConfigError(msg, where=_WHERE, field=field) from err
 
+
+
+def batch_infos(infos: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """The vector info of per-robot infos, as ``SyncVectorEnv`` builds it robot by robot.
+
+    Every key becomes an array over the robots, with a bool mask ``_key`` of the robots that
+    have it: ints, floats, bools and numpy numbers an array of the first value's type (0 where
+    missing), numpy arrays a stacked array, dicts a vector info of their own, anything else an
+    object array (None where missing). Built a key at a time: gymnasium's ``_add_info`` costs
+    about as much per robot as the batched step itself.
+    """
+    size = len(infos)
+    out: dict[str, Any] = {}
+    for key in dict.fromkeys(k for info in infos for k in info):  # first-seen order
+        have = [i for i, info in enumerate(infos) if key in info]
+        values = [infos[i][key] for i in have]
+        first = values[0]
+        array: Any
+        if isinstance(first, dict):
+            subs: list[dict[str, Any]] = [{} for _ in range(size)]
+            for i, value in zip(have, values, strict=True):
+                subs[i] = value
+            array = batch_infos(subs)
+        else:
+            if type(first) in (int, float, bool) or isinstance(first, np.number):
+                array = np.zeros(size, dtype=type(first))
+            elif isinstance(first, np.ndarray):
+                array = np.zeros((size, *first.shape), dtype=first.dtype)
+            else:
+                array = np.full(size, fill_value=None, dtype=object)
+            for i, value in zip(have, values, strict=True):
+                array[i] = value
+        mask = np.zeros(size, dtype=np.bool_)
+        mask[have] = True
+        out[key], out[f"_{key}"] = array, mask
+    return out
