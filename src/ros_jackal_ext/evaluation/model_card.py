@@ -47,7 +47,7 @@ import math
 import subprocess
 import tempfile
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -357,11 +357,6 @@ def format_card(card: ModelCard, header: str = "") -> str:
 
     emit(to_dict(card), "", "")
     return "\n".join(lines) + "\n"
-
-
-def with_evaluation(card: ModelCard, evaluation: EvaluationSummary) -> ModelCard:
-    """A copy of ``card`` with a new evaluation section."""
-    return replace(card, evaluation=evaluation)
 
 
 # --- shipping: `ros_jackal_ext model card` -------------------------------------------------

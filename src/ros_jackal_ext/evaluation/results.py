@@ -101,11 +101,16 @@ def collision_split(metrics: RunMetrics) -> Row:
             "collisions_dynamic": str(dynamic)}
 
 
-def write_csv(path: str | Path, rows: Sequence[Row]) -> None:
-    """Write rows (COLUMNS order, then any extra columns of the first row) atomically."""
+def write_csv(path: str | Path, rows: Sequence[Mapping[str, str]],
+              columns: Sequence[str] | None = None) -> None:
+    """Write rows atomically, in ``columns`` order.
+
+    Default columns: COLUMNS, then any extra columns of the first row (results.csv).
+    """
     buffer = io.StringIO()
-    extra = [k for k in rows[0] if k not in COLUMNS] if rows else []
-    writer = csv.DictWriter(buffer, fieldnames=[*COLUMNS, *extra], lineterminator="\n")
+    if columns is None:
+        columns = [*COLUMNS, *(k for k in rows[0] if k not in COLUMNS)] if rows else COLUMNS
+    writer = csv.DictWriter(buffer, fieldnames=list(columns), lineterminator="\n")
     writer.writeheader()
     writer.writerows(rows)
     atomic_write_text(path, buffer.getvalue())

@@ -28,8 +28,6 @@ Output in ``--out``:
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import math
 import sys
 import time
@@ -44,7 +42,7 @@ from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import load_paths
 from ros_jackal_ext.evaluation.result_dir import FORCE_HELP, claim_result_dir
-from ros_jackal_ext.evaluation.results import Row, result_row, write_result_dir
+from ros_jackal_ext.evaluation.results import Row, result_row, write_csv, write_result_dir
 from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval
 from ros_jackal_ext.sim.randomization import (
@@ -181,8 +179,8 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     finally:
         backend.close()
     out.mkdir(parents=True, exist_ok=True)
-    _write_csv(out / "robustness.csv", table, COLUMNS)
-    _write_csv(out / "runs.csv", runs, tuple(runs[0]) if runs else COLUMNS[:3])
+    write_csv(out / "robustness.csv", table, COLUMNS)
+    write_csv(out / "runs.csv", runs, tuple(runs[0]) if runs else COLUMNS[:3])
     meta = {"paths": str(Path(settings.paths).resolve()), "models": list(settings.models),
             "runs": settings.runs, "seed": settings.seed, "preset": settings.score_preset,
             "backend": settings.backend}
@@ -277,14 +275,6 @@ def _summary(label: str, cell: _Cell, rows: Sequence[Row]) -> dict[str, str]:
             "runs": str(len(rows)), "success": f"{wins / max(len(rows), 1):.4f}",
             "ci_lo": f"{lo:.4f}", "ci_hi": f"{hi:.4f}",
             "score_mean": f"{float(np.mean(scores)) if scores else math.nan:.2f}"}
-
-
-def _write_csv(path: Path, rows: Sequence[dict[str, str]], columns: Sequence[str]) -> None:
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(columns), lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(rows)
-    atomic_write_text(path, buffer.getvalue())
 
 
 def _parameters(table: Sequence[dict[str, str]]) -> list[str]:
