@@ -159,3 +159,26 @@ def test_paths_sample_refuses_values_outside_their_range(tmp_path, option, value
     with pytest.raises(ConfigError, match=rf"paths sample: {option}: expected a value"):
         run(["paths", "sample", *flat, "-o", str(tmp_path / "p.yaml")])
     assert not (tmp_path / "p.yaml").exists()
+
+
+def test_model_list_aligns_long_names_and_names_the_built_in_drivers(capsys):
+    import re
+
+    assert run(["model", "list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    starts = {re.match(r"\S+\s+", line).end() for line in lines}  # one column, any name length
+    assert len(starts) == 1
+    assert any(line.startswith("dwa ") for line in lines)
+    assert any(line.startswith("NAME+dwa ") for line in lines)
+
+
+@pytest.mark.parametrize("command", ["evaluate", "barn", "robustness"])
+def test_model_and_backend_help_say_what_they_take(command, capsys):
+    from ros_jackal_ext.cli import main
+
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "NAME+dwa" in text
+    assert "dwa (the classical DWA)" in text
+    assert "that this command starts" in text

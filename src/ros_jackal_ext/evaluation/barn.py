@@ -43,6 +43,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, MODEL_HELP
 
 if TYPE_CHECKING:
     from ros_jackal_ext.envs.backends import Transition
@@ -737,7 +738,7 @@ def add_parser(subparsers: Any) -> None:
     """Register ``barn``."""
     p = subparsers.add_parser(
         "barn", help="the BARN Challenge protocol on its worlds (run.py / report_test.py)")
-    p.add_argument("--model", required=True, help="policy file or shipped model name")
+    p.add_argument("--model", required=True, help=MODEL_HELP)
     p.add_argument("--worlds", type=Path, required=True,
                    help="folder with world_<i>.world and path_files/path_<i>.npy")
     p.add_argument("--ids", default=None,
@@ -753,8 +754,7 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--record-bags", type=Path, default=None, help="write one ROS 1 bag per run")
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted sweep in --out (same settings)")
-    p.add_argument("--backend", default="sim", choices=("sim", "ros"),
-                   help="sim: in-process (default); ros: through the sim node")
+    p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
     p.add_argument("--label", default="", help="name of this result set in compare")
     p.add_argument("--out", type=Path, required=True, help="result directory")
     p.set_defaults(func=_barn)

@@ -14,7 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.result_dir import FORCE_HELP, claim_result_dir
+from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, FORCE_HELP, MODEL_HELP
+from ros_jackal_ext.evaluation.result_dir import claim_result_dir
 
 __all__ = ["add_parser"]
 
@@ -34,7 +35,7 @@ def add_parser(subparsers: Any) -> None:
     p.set_defaults(func=_score)
 
     p = subparsers.add_parser("evaluate", help="run a policy on test paths, write tables + figures")
-    p.add_argument("--model", required=True, help="policy file (safetensors, save_policy)")
+    p.add_argument("--model", required=True, help=MODEL_HELP)
     p.add_argument("--paths", required=True, help="path file, e.g. configs/paths/race.yaml")
     p.add_argument("--planner", default="none",
                    help="none (default) | global: mapless grid planner feeds a 1 m local goal "
@@ -45,8 +46,7 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--runs", type=int, default=1, help="runs per path (default 1)")
     p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")
     p.add_argument("--record-bags", type=Path, default=None, help="write one ROS 1 bag per run")
-    p.add_argument("--backend", default="sim", choices=("sim", "ros"),
-                   help="sim: in-process (default); ros: through a running sim node/Gazebo")
+    p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
     p.add_argument("--label", default="", help="name of this result set in compare")
     p.add_argument("--perturb", nargs="+", default=[], metavar="PRESET|KEY=VALUE",
                    help="sim-to-real imperfections: a preset (none, mild, realistic, harsh) "
@@ -239,11 +239,15 @@ def _check(args: argparse.Namespace) -> int:
 def _list(args: argparse.Namespace) -> int:
     from ros_jackal_ext.evaluation.model_card import load_card, shipped_cards
 
-    for file in shipped_cards():
-        card = load_card(file)
+    cards = [load_card(file) for file in shipped_cards()]
+    width = max([len(c.name) for c in cards] + [len("NAME+dwa")])
+    for card in cards:
         ev, tr = card.evaluation, card.training
-        print(f"{card.name:16s} {card.dtype}  {tr.config} seed {tr.seed}, {tr.env_steps} steps; "
-              f"{ev.paths}: {ev.successes}/{ev.n_tasks}, score {ev.mean_score:.2f}")
+        print(f"{card.name:<{width}}  {card.dtype}  {tr.config} seed {tr.seed}, "
+              f"{tr.env_steps} steps; {ev.paths}: {ev.successes}/{ev.n_tasks}, "
+              f"score {ev.mean_score:.2f}")
+    print(f"{'dwa':<{width}}  the classical DWA local planner (no weights)")
+    print(f"{'NAME+dwa':<{width}}  any model above behind the DWA safety shield, e.g. barn+dwa")
     return 0
 
 

@@ -11,10 +11,7 @@ from pathlib import Path
 
 from ros_jackal_ext.errors import ConfigError
 
-__all__ = ["FORCE_HELP", "RESULT_MARKERS", "claim_result_dir"]
-
-FORCE_HELP = "replace an earlier result directory at --out (a reused one would mix old figures in)"
-"""``--force``'s help, the same for every command that takes it."""
+__all__ = ["RESULT_MARKERS", "claim_result_dir"]
 RESULT_MARKERS = ("meta.json", "runs.csv", "runs.jsonl")
 """Files that only a result directory of ours holds (evaluate/analyze, robustness, barn)."""
 

@@ -40,8 +40,9 @@ import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, FORCE_HELP, MODEL_HELP
 from ros_jackal_ext.evaluation.path_sets import load_paths
-from ros_jackal_ext.evaluation.result_dir import FORCE_HELP, claim_result_dir
+from ros_jackal_ext.evaluation.result_dir import claim_result_dir
 from ros_jackal_ext.evaluation.results import Row, result_row, write_csv, write_result_dir
 from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval
@@ -461,7 +462,7 @@ def add_parser(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "robustness", help="sweep each sim-to-real imperfection: success and score vs level")
     p.add_argument("--model", action="append", required=True,
-                   help="policy file or shipped model name (repeat for several models)")
+                   help=MODEL_HELP + "; repeat for several models")
     p.add_argument("--paths", type=Path, required=True,
                    help="path file, e.g. configs/paths/heldout_worlds.yaml")
     p.add_argument("--levels", nargs="+", default=[], metavar="KEY[=V1,V2,...]",
@@ -475,8 +476,7 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--runs", type=int, default=1, help="runs per path and cell (default 1)")
     p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")
     p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
-    p.add_argument("--backend", default="sim", choices=("sim", "ros"),
-                   help="sim: in-process (default); ros: through a sim node")
+    p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
     p.add_argument("--out", type=Path, required=True, help="output directory (new or empty)")
     p.add_argument("--force", action="store_true", help=FORCE_HELP)
     p.set_defaults(func=_robustness)
