@@ -10,12 +10,16 @@ largest difference between its scan and ours at the first start pose (IR-SIM dra
 polygons, so a few mm is expected there; boxes agree to float32 rounding).
 
     .venv/bin/python bench/bench_sim.py [--steps N] [--irsim-steps M] [--dynamic K]
-        [--json out.json]
+        [--worlds W ...] [--plugins DIR] [--json out.json]
 
 The dynamic figure (issue 15) runs the same commands and starts with K moving obstacles
 (default 20) drawn as the env draws them (``envs.dynamic_obstacles``: cylinders of radius
 0.2-0.4 m at 0.2-1.0 m/s, ``bounce``, seeded per world) beside the world's static ones; the
 goal is >= 20,000 steps/s in the 16 x 16 m worlds. ``--dynamic 0`` skips it.
+
+``--plugins DIR`` loads worlds whose models a plugin moves (DynaBARN: ``--worlds
+DYNABARN/world_0.world --plugins DYNABARN/plugins --irsim-steps 0 --dynamic 0``); their moving
+cylinders are then in the "ours" figure, which is the goal's (>= 20,000 steps/s) there too.
 """
 
 from __future__ import annotations
@@ -168,6 +172,8 @@ def main() -> None:
                         help="world names in worlds/ or .world paths")
     parser.add_argument("--dynamic", type=int, default=20, help="moving obstacles of the "
                         "dynamic figure (0 to skip)")
+    parser.add_argument("--plugins", type=Path, metavar="DIR",
+                        help="folder of the model plugins the worlds name (DynaBARN)")
     parser.add_argument("--json", type=Path, help="also write the figures here")
     args = parser.parse_args()
     logging.disable(logging.WARNING)
@@ -176,7 +182,7 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for index, name in enumerate(args.worlds):
-            world = load_world(resolve_world(name))
+            world = load_world(resolve_world(name), plugins=args.plugins)
             rng = np.random.default_rng(index)
             sim = Simulator(world, seed=index)
             starts = free_starts(sim, rng, N_STARTS)

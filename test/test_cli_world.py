@@ -69,3 +69,47 @@ def test_render_contact_sheet(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     assert out.read_bytes()[:4] == b"\x89PNG"
     assert main(["world", "render", "world_0", "race", "-o", str(out), "--scan"]) == 2
     assert "expected one WORLD" in capsys.readouterr().err
+
+
+DYNABARN = ROOT.parent / "shared" / "reference_worlds" / "dynabarn"
+needs_dynabarn = pytest.mark.skipif(not (DYNABARN / "plugins").is_dir(),
+                                    reason=f"no DynaBARN reference worlds at {DYNABARN}")
+
+
+@needs_dynabarn
+def test_info_places_dynabarn_obstacles_at_the_time(capsys: pytest.CaptureFixture[str]) -> None:
+    from ros_jackal_ext.sim.gazebo_plugins import read_plugin
+
+    world, plugins = DYNABARN / "world_0.world", DYNABARN / "plugins"
+    animation = read_plugin(plugins / "easylibobs_0.so")
+    key = animation.keyframes[2]
+    for t in (key.time, key.time + animation.length):  # a keyframe, and one loop later
+        assert main(["world", "info", str(world), "--plugins", str(plugins),
+                     "--time", repr(t)]) == 0
+        info = json.loads(capsys.readouterr().out)
+        assert info["time"] == t
+        assert info["counts"] == {"box": 3, "cylinder": 0, "static": 3, "dynamic": 0}
+        moving = {m["name"]: m for m in info["moving"]}
+        assert len(moving) == 11
+        assert all(name.startswith("easylibobs_") for name in moving)
+        assert (moving["easylibobs_0"]["x"], moving["easylibobs_0"]["y"]) == pytest.approx(
+            (key.x, key.y), abs=1e-9)
+    assert main(["world", "info", str(world), "--plugins", str(plugins), "--time", "-1"]) == 2
+    assert "--time: expected a finite time >= 0 s" in capsys.readouterr().err
+
+
+@needs_dynabarn
+def test_render_dynabarn_and_bad_plugins(tmp_path: Path,
+                                         capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "dynabarn.png"
+    world = str(DYNABARN / "world_1.world")
+    assert main(["world", "render", world, "--plugins", str(DYNABARN / "plugins"),
+                 "--time", "20", "-o", str(out)]) == 0
+    assert out.read_bytes()[:4] == b"\x89PNG"
+    assert main(["world", "render", world, "--plugins", str(tmp_path), "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert f"model[easylibobs_66]: plugin {tmp_path}/easylibobs_66.so: expected an existing" \
+        in err[0]
+    assert main(["world", "info", world]) == 2
+    assert "--plugins DIR" in capsys.readouterr().err

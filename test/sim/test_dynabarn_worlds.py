@@ -217,8 +217,8 @@ def test_a_bad_plugin_is_one_line_naming_world_model_and_file(tmp_path: Path, ca
 
 
 def test_without_the_plugins_the_moving_models_are_unsupported(tmp_path: Path) -> None:
-    with pytest.raises(WorldError, match=r"easylibobs_60 \(moved by plugin easylibobs_60\.so "
-                                         r"\(needs plugins=DIR, --plugins DIR\)\)"):
+    with pytest.raises(WorldError, match=r"easylibobs_60 \(moved by plugin easylibobs_60\.so\).*"
+                                         r"need the plugins' folder: plugins=DIR, --plugins DIR"):
         load_world(DYNABARN / "world_0.world")
     world, _ = _copy(tmp_path)
     world.write_text(world.read_text().replace(

@@ -282,6 +282,8 @@ def load_world(path: str | Path, *, skip_unsupported: bool = False,
     if reader.unsupported:
         listing = ", ".join(f"{name} ({why})" for name, why in sorted(reader.unsupported.items()))
         msg = (f"expected box/cylinder/plane primitives, got unsupported models: {listing}")
+        if any(why.startswith("moved by plugin") for why in reader.unsupported.values()):
+            msg += " (models a plugin moves need the plugins' folder: plugins=DIR, --plugins DIR)"
         if not skip_unsupported:
             raise WorldError(msg, where=source, field="model")
         warnings.warn(f"{source}: skipping {len(reader.unsupported)} models: {listing}",
@@ -411,8 +413,7 @@ def read_animated_model(reader: _Reader, model: Element, name: str) -> DynamicOb
         msg = f"expected one <plugin filename='NAME.so'> (a file name, no folders), got {got}"
         raise WorldError(msg, where=reader.path, field=f"{where}/plugin")
     if reader.plugins is None:
-        reader.unsupported.setdefault(
-            name, f"moved by plugin {filename} (needs plugins=DIR, --plugins DIR)")
+        reader.unsupported.setdefault(name, f"moved by plugin {filename}")
         return None
     shape = _moving_shape(reader, model, where)
     if shape is None:

@@ -1,6 +1,9 @@
 """``ros_jackal_ext world {info,render,generate,list}``: inspect, draw and regenerate worlds.
 
 WORLD is a name from worlds/ (``world_3``, ``barn/world_7``, ``race``) or a path to a .world file.
+``--plugins DIR`` reads the model plugins a world names (DynaBARN's ``easylibobs_<k>.so``, whose
+models move); ``--time T`` shows the moving obstacles where the simulator has them T seconds
+after the start.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ from typing import Any
 
 from ros_jackal_ext.errors import WorldError
 
-__all__ = ["add_parser", "world_info"]
+__all__ = ["add_parser", "moving_at", "world_info"]
 
 
 def add_parser(subparsers: Any) -> None:
@@ -21,8 +24,10 @@ def add_parser(subparsers: Any) -> None:
     parser = subparsers.add_parser("world", help="inspect, draw and regenerate worlds",
                                    description=__doc__)
     sub = parser.add_subparsers(dest="world_command", required=True, metavar="ACTION")
-    info = sub.add_parser("info", help="print obstacle counts, bounds and free area as JSON")
+    info = sub.add_parser("info", help="print obstacle counts, bounds, free area and the moving "
+                                       "obstacles' positions as JSON")
     info.add_argument("world", metavar="WORLD")
+    _moving_options(info)
     info.set_defaults(func=_info)
     render = sub.add_parser("render", help="draw a world (optionally robot and scan) to a PNG; "
                                            "several worlds make a contact sheet")
@@ -34,6 +39,7 @@ def add_parser(subparsers: Any) -> None:
                         help="draw the simulated LiDAR scan at --pose")
     render.add_argument("--seed", type=int, default=0, help="simulator seed (LiDAR noise)")
     render.add_argument("--columns", type=int, default=4, help="contact sheet columns")
+    _moving_options(render)
     render.set_defaults(func=_render)
     generate = sub.add_parser("generate", help="regenerate worlds/ from the seeded generators")
     generate.add_argument("--out", type=Path, default=None, metavar="DIR")
@@ -43,17 +49,51 @@ def add_parser(subparsers: Any) -> None:
     listing.set_defaults(func=_list)
 
 
-def _load(world: str) -> Any:
+def _moving_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--plugins", type=Path, metavar="DIR",
+                        help="folder of the model plugins the world names (DynaBARN)")
+    parser.add_argument("--time", type=float, default=0.0, metavar="T",
+                        help="sim time (s) at which to show the moving obstacles (default 0)")
+
+
+def _load(world: str, plugins: Path | None = None) -> Any:
     from ros_jackal_ext.paths import resolve_world
     from ros_jackal_ext.sim.sdf import load_world
 
-    return load_world(resolve_world(world))
+    return load_world(resolve_world(world), plugins=plugins)
 
 
-def world_info(world: Any) -> dict[str, Any]:
-    """Counts by type and static flag, bounds, and the free area (shapely union).
+def moving_at(world: Any, time: float) -> list[Any]:
+    """The world's moving obstacles (``ObstacleState``) ``time`` seconds after the start.
 
-    Circles become 1024-gons, so the area is exact up to a relative 1e-5 per cylinder.
+    The simulator itself moves them there (one step of ``time`` with the robot parked far
+    outside the world, so no obstacle is held back by the spawn rule).
+
+    Raises:
+        WorldError: a negative or non-finite time.
+    """
+    if not (math.isfinite(time) and time >= 0.0):
+        msg = f"expected a finite time >= 0 s, got {time!r}"
+        raise WorldError(msg, where="world", field="--time")
+    if not world.actors:
+        return []
+    from ros_jackal_ext.sim.geometry import Pose2D
+    from ros_jackal_ext.sim.simulator import Simulator
+
+    sim = Simulator(world)
+    b = world.bounds
+    sim.set_pose(Pose2D(b.x_max + 1000.0, b.y_max + 1000.0, 0.0))
+    if time > 0.0:
+        sim.step(0.0, 0.0, time)
+    return sim.dynamic_states()
+
+
+def world_info(world: Any, time: float = 0.0) -> dict[str, Any]:
+    """Counts, bounds, free area, and the moving obstacles' positions at sim time ``time``.
+
+    Counts are by type and static flag; the free area is a shapely union; the moving obstacles
+    are ``World.actors``, placed by :func:`moving_at`. Circles become 1024-gons, so the area
+    is exact up to a relative 1e-5 per cylinder.
     """
     from shapely.geometry import Point, Polygon, box
     from shapely.ops import unary_union
@@ -77,11 +117,14 @@ def world_info(world: Any) -> dict[str, Any]:
         "bounds": {"x_min": b.x_min, "y_min": b.y_min, "x_max": b.x_max, "y_max": b.y_max},
         "free_area": free,
         "source": str(world.source) if world.source is not None else None,
+        "time": time,
+        "moving": [{"name": s.name, "shape": s.shape, "radius": s.radius, "x": s.x, "y": s.y,
+                    "present": s.present} for s in moving_at(world, time)],
     }
 
 
 def _info(args: argparse.Namespace) -> int:
-    print(json.dumps(world_info(_load(args.world)), indent=2))
+    print(json.dumps(world_info(_load(args.world, args.plugins), args.time), indent=2))
     return 0
 
 
@@ -93,10 +136,11 @@ def _render(args: argparse.Namespace) -> int:
         if args.pose or args.scan:
             msg = f"expected one WORLD with --pose/--scan, got {len(args.world)}"
             raise WorldError(msg, where="world render", field="WORLD")
-        render_sheet([_load(name) for name in args.world], args.output, columns=args.columns)
+        render_sheet([_load(name, args.plugins) for name in args.world], args.output,
+                     columns=args.columns)
         print(args.output)
         return 0
-    world = _load(args.world[0])
+    world = _load(args.world[0], args.plugins)
     pose = Pose2D(*args.pose) if args.pose else None
     scan = None
     if args.scan:
@@ -110,15 +154,19 @@ def _render(args: argparse.Namespace) -> int:
         scan = ScanView.from_lidar(sim.scan(), sim.lidar)
     title = world.name if pose is None else (
         f"{world.name}  pose ({pose.x:.2f}, {pose.y:.2f}, {math.degrees(pose.yaw):.0f} deg)")
-    # The world's <actor>s at their first waypoint, their trajectories dotted (sim/dynamic.py).
+    if world.actors:
+        title += f"  t = {args.time:g} s"
+    # The world's moving obstacles at --time with their velocity, their trajectories dotted
+    # (a waypoint tour's points; a keyframe animation sampled over one length, sim/dynamic.py).
     import numpy as np
 
-    from ros_jackal_ext.sim.dynamic import ObstacleState
+    from ros_jackal_ext.sim.dynamic import keyframe_position
 
-    starts = [(a, a.start_pose()) for a in world.actors]
-    actors = [ObstacleState(a.name, p.x, p.y, p.yaw, 0.0, 0.0, True, a.shape, a.radius,
-                            a.size_x, a.size_y) for a, p in starts]
-    tracks = {a.name: np.array([w[1:3] for w in a.waypoints]) for a in world.actors}
+    actors = moving_at(world, args.time)
+    tracks = {a.name: np.array([keyframe_position(a, t) for t in
+                                np.linspace(0.0, a.length, 400, endpoint=False)])
+              if a.motion == "keyframes" else np.array([w[1:3] for w in a.waypoints])
+              for a in world.actors}
     render_world(world, args.output, pose=pose, scan=scan, title=title, dynamic=actors,
                  tracks=tracks)
     print(args.output)
