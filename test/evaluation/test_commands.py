@@ -182,3 +182,18 @@ def test_model_and_backend_help_say_what_they_take(command, capsys):
     assert "NAME+dwa" in text
     assert "dwa (the classical DWA)" in text
     assert "that this command starts" in text
+
+
+def test_evaluate_shows_train_s_progress_bar_on_a_terminal(tmp_path, tiny_policy, capsys,
+                                                            monkeypatch):
+    import sys
+
+    paths = tmp_path / "paths.yaml"
+    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
+                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    assert run(["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--runs", "2",
+                "--out", str(tmp_path / "out")]) == 0
+    err = capsys.readouterr().err
+    assert "evaluate: 100%" in err
+    assert "2/2" in err

@@ -61,6 +61,8 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     Raises:
         ConfigError: bad model, path file, preset or planner name (named).
     """
+    from tqdm import tqdm
+
     from ros_jackal_ext.envs.env_config import EnvConfig
     from ros_jackal_ext.navigation.dwa import load_driver
     from ros_jackal_ext.sim.randomization import parse_perturbation
@@ -84,6 +86,9 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     success_radius = EnvConfig().success_radius
     records: list[RunRecord] = []
     clock = CLOCK_START_S
+    # train's bar: one tick per run, on stderr, only where a person watches (a TTY)
+    bar = tqdm(total=len(path_set.paths) * settings.runs, unit="run", desc="evaluate",
+               dynamic_ncols=True, disable=None)
     try:
         for path in path_set.paths:
             for run in range(settings.runs):
@@ -105,7 +110,10 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                         recorder.close()
                 clock += float(record.samples.times[-1]) + 1.0
                 records.append(record)
+                bar.update()
+                bar.set_postfix_str(f"{sum(r.metrics.reached for r in records)} reached")
     finally:
+        bar.close()
         env.close()
         backend.close()  # the env does not own a backend it was handed (the ROS one's roslaunch)
     label = settings.label or {"global": "with planner",
