@@ -402,7 +402,8 @@ class DynamicField:
              ) -> None:
         """Teleport obstacle ``name`` (``/gazebo/set_model_state``); its motion goes on from there.
 
-        A ``waypoints`` obstacle is back on its trajectory at the next sub-step, as an actor is.
+        A ``waypoints`` or ``keyframes`` obstacle is back on its trajectory at the next sub-step,
+        as an actor (or an animated model) is.
 
         Raises:
             ConfigError: no dynamic obstacle of that name.
