@@ -77,6 +77,11 @@ def test_ctrl_c_stops_everything_with_a_checkpoint_then_resume(tmp_path: Path,
     resume = cli("train", "--config", str(config), "--actors", "2", "--buffer", str(buffer),
                  "--logdir", str(logdir), "--resume", "--max-steps", str(stopped_at + 600))
     out, _ = resume.communicate(timeout=300)
-    assert resume.returncode == 0, out.decode()[-2000:]
+    text = out.decode()
+    assert resume.returncode == 0, text[-2000:]
     assert _progress(logdir)["env_steps"] >= stopped_at + 600
     assert _progress(logdir)["phase"] == "finished"
+    # the screen says what the learner did, not what the stopped run's progress.json said
+    assert f"train: resumed from {latest} at {stopped_at} env steps" in text
+    assert "train: learner precision: fp32 (td3.bf16 false: set in the config" in text
+    assert "[stopped]" not in text

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import signal
 import sys
+import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -199,17 +202,21 @@ def _supervise(args: argparse.Namespace, config: RunConfig, buffer: Path, logdir
     total = config.training.max_steps
     print(f"train: {num_actors} actors, buffer {buffer}, logdir {logdir} "
           f"(tensorboard --logdir {logdir})", file=sys.stderr)
+    started = time.time()
     with tqdm(total=total, unit="step", unit_scale=True, dynamic_ncols=True,
               desc="train") as bar:
         seen: list[int] = []
 
         def show(progress: dict[str, Any] | None) -> None:
-            if progress is None:
+            # an earlier learner's progress.json (a resumed run's) is not this run's progress
+            if progress is None or float(progress.get("started", 0.0)) < started - 1.0:
                 return
             steps = min(int(progress["env_steps"]), total)
             if not seen:  # a resumed run starts at its checkpoint: rate and ETA from here on
                 seen.append(steps)
-                bar.n = bar.last_print_n = steps
+                bar.reset(total=total)
+                bar.initial = bar.n = bar.last_print_n = steps
+                _announce(progress, bar.write)
             bar.update(steps - bar.n)
             bar.set_postfix_str(f"success {progress['success']:.2f} collision "
                                 f"{progress['collision']:.2f} episodes {progress['episodes']} "
@@ -220,6 +227,18 @@ def _supervise(args: argparse.Namespace, config: RunConfig, buffer: Path, logdir
                             learner_fds=(owner_fd,)).run(progress=show)
     _print_thresholds(logdir)
     return status
+
+
+def _announce(progress: dict[str, Any], write: Callable[[str], None]) -> None:
+    """The learner's first words, on the screen rather than only in its log."""
+    from ros_jackal_ext.rl_algos.precision import Precision
+
+    with contextlib.suppress(KeyError, TypeError, ValueError):  # an older learner's file
+        write(f"train: {Precision.from_dict(progress['precision']).line()}")
+    resumed = progress.get("resumed_from")
+    if isinstance(resumed, dict):
+        write(f"train: resumed from {resumed.get('checkpoint')} at {resumed.get('env_steps')} "
+              "env steps")
 
 
 def _print_thresholds(logdir: Path) -> None:

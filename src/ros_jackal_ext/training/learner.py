@@ -95,6 +95,9 @@ class Learner:
         self.env_steps = self.iteration = self.policy_version = 0
         self.wall_s = 0.0
         self._started = time.monotonic()
+        self._process_start = time.time()
+        self.resumed_from: dict[str, Any] | None = None
+        """The checkpoint a --resume continued (path, env steps), for the supervisor's screen."""
         self.thresholds: dict[str, dict[str, float] | None] = {
             str(level): None for level in SUCCESS_THRESHOLDS}
         ledger: dict[int, int] = {}
@@ -146,6 +149,7 @@ class Learner:
         self.stats.load_state(state["stats"])
         self.rng = ckpt.restore_numpy_rng(state["rng"])
         log.info("resumed from %s at %d env steps", path, self.env_steps)
+        self.resumed_from = {"checkpoint": str(path), "env_steps": self.env_steps}
         return {int(k): int(v) for k, v in state["ledger"].items()}
 
     # ------------------------------------------------------------------------------ main loop
@@ -167,6 +171,7 @@ class Learner:
                 collect = self._collect_round if self.config.actors.lockstep else self._collect
                 if not collect(self._round_steps()):
                     return False
+                self._write_progress(phase="updating", force=True)
                 losses = self._update(self._round_updates(self.env_steps - window_steps))
                 self.iteration += 1
                 self._publish()
@@ -353,7 +358,8 @@ class Learner:
                     "quarantined": self.ingestor.quarantined, "time": time.time(),
                     "wall_s": round(time.monotonic() - self._started, 1),
                     "thresholds": self.thresholds,
-                    "precision": self.td3.precision.to_dict()}
+                    "precision": self.td3.precision.to_dict(),
+                    "started": self._process_start, "resumed_from": self.resumed_from}
         atomic_write_text(progress_path(self.logdir), json.dumps(progress) + "\n")
 
 
