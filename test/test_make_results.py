@@ -33,7 +33,34 @@ def test_models_block_matches_the_cards(tmp_path):
     assert done.returncode == 0, done.stdout + done.stderr
 
 
-@pytest.mark.slow  # evaluates every seed model on three test sets (1-3 minutes per model)
+def test_a_seed_study_cell_matches_a_fresh_evaluation_on_any_cpu(tmp_path):
+    """The shipped extended_fast (seed 3) on race_thesis, as the block's cell says.
+
+    What can be checked everywhere: on the CPU the block names the count must be exact; on
+    another CPU one borderline run of the ten may end the other way (evaluation/machine.py).
+    """
+    import csv
+    import re
+
+    from ros_jackal_ext.cli import main
+
+    module = _module()
+    text = (package_root() / "docs/evaluation.md").read_text()
+    block = text.split("<!-- make_results:seeds -->", 1)[1].split("<!-- /make_results:seeds", 1)[0]
+    group = block.split("**`configs/td3_extended_fast.yaml`**", 1)[1]
+    cells = re.search(r"^\| race_thesis \| (\d+) % \| (\d+) % \| (\d+) % \|", group, re.M)
+    assert cells is not None, "the block has no race_thesis row for td3_extended_fast.yaml"
+    expected = int(cells.group(3)) // 10  # seed 3, the shipped extended_fast: ten paths
+    out = tmp_path / "eval"
+    assert main(["evaluate", "--model", "extended_fast", "--paths",
+                 str(package_root() / "configs/paths/race_thesis.yaml"), "--out", str(out)]) == 0
+    with (out / "results.csv").open() as handle:
+        got = sum(row["success"] == "yes" for row in csv.DictReader(handle))
+    same_cpu = module.block_cpu(text, "seeds") == module.cpu_name()
+    assert abs(got - expected) <= (0 if same_cpu else 1), (got, expected)
+
+
+@pytest.mark.long  # the whole block: every seed model on three test sets (15 min on 2 cores)
 @pytest.mark.timeout(2400)  # six seed models; a non-extended one drives many tasks to the limit
 def test_seed_study_block_matches_a_fresh_evaluation(tmp_path):
     module = _module()
