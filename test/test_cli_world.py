@@ -33,9 +33,16 @@ def test_info_counts_and_exact_free_area(capsys: pytest.CaptureFixture[str],
 
 
 def test_list_and_unknown_world(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["world", "list"]) == 0
+    assert main(["world", "list", "--names"]) == 0
     names = capsys.readouterr().out.split()
     assert {"world_0", "world_15", "barn/world_59", "race"} <= set(names)
+    assert main(["world", "list"]) == 0
+    grouped = capsys.readouterr().out.splitlines()
+    assert len(grouped) < 20  # one line per folder, not 288 names
+    assert any(line.startswith("barn/ (") and "world_0-59" in line for line in grouped)
+    top = next(line for line in grouped if line.startswith("worlds/ ("))
+    assert "world_0-15" in top
+    assert "race" in top
     assert main(["world", "info", "no_such_world"]) == 2
     assert "no_such_world: no such world" in capsys.readouterr().err
 

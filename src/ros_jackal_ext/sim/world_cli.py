@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +23,7 @@ __all__ = ["add_parser", "moving_at", "world_info"]
 def add_parser(subparsers: Any) -> None:
     """Register ``world`` and its sub-subcommands on the top-level CLI."""
     parser = subparsers.add_parser("world", help="inspect, draw and regenerate worlds",
-                                   description=__doc__)
+                                   description=(__doc__ or "").replace("``", "'"))
     sub = parser.add_subparsers(dest="world_command", required=True, metavar="ACTION")
     info = sub.add_parser("info", help="print obstacle counts, bounds, free area and the moving "
                                        "obstacles' positions as JSON")
@@ -45,7 +46,9 @@ def add_parser(subparsers: Any) -> None:
     generate.add_argument("--out", type=Path, default=None, metavar="DIR")
     generate.add_argument("--seed", type=int, default=0)
     generate.set_defaults(func=_generate)
-    listing = sub.add_parser("list", help="list the world names in worlds/")
+    listing = sub.add_parser("list", help="the worlds in worlds/, one line per folder")
+    listing.add_argument("--names", action="store_true",
+                         help="every name on its own line, for scripts")
     listing.set_defaults(func=_list)
 
 
@@ -183,6 +186,40 @@ def _generate(args: argparse.Namespace) -> int:
 def _list(args: argparse.Namespace) -> int:
     from ros_jackal_ext.paths import world_names
 
-    for name in world_names():
-        print(name)
+    names = world_names()
+    if args.names:
+        for name in names:
+            print(name)
+        return 0
+    groups: dict[str, list[str]] = {}
+    for name in names:
+        folder, _, stem = name.rpartition("/")
+        groups.setdefault(folder, []).append(stem)
+    for folder, stems in groups.items():
+        print(f"{folder + '/' if folder else 'worlds/'} ({len(stems)}): {_ranges(stems)}")
     return 0
+
+
+def _ranges(stems: list[str]) -> str:
+    """``world_0 world_1 world_2 race`` -> ``world_0-2, race``: runs of numbered names folded."""
+    parts: list[str] = []
+    run: list[tuple[str, int]] = []
+
+    def close() -> None:
+        if run:
+            prefix, first, last = run[0][0], run[0][1], run[-1][1]
+            parts.append(f"{prefix}{first}" if first == last else f"{prefix}{first}-{last}")
+            run.clear()
+
+    for stem in stems:
+        match = re.fullmatch(r"(.*?_)(\d+)", stem)
+        if match and run and match.group(1) == run[-1][0] and int(match.group(2)) == run[-1][1] + 1:
+            run.append((match.group(1), int(match.group(2))))
+            continue
+        close()
+        if match:
+            run.append((match.group(1), int(match.group(2))))
+        else:
+            parts.append(stem)
+    close()
+    return ", ".join(parts)
