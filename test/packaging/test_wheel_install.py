@@ -118,7 +118,7 @@ def test_the_readme_example_runs_without_importing_ros(venv, work):
 
 
 def test_world_paths_and_model_lists_show_the_shipped_files(venv, work):
-    worlds = _ok(venv / "bin/ros_jackal_ext", "world", "list", cwd=work).split()
+    worlds = _ok(venv / "bin/ros_jackal_ext", "world", "list", "--names", cwd=work).split()
     assert {"world_0", "world_15", "race", "barn/world_0"} <= set(worlds)
     path_sets = [line.split()[0] for line in
                  _ok(venv / "bin/ros_jackal_ext", "paths", "list", cwd=work).splitlines()]
