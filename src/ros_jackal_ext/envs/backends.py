@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import importlib
 import struct
+from pathlib import Path
 from typing import Any, NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
@@ -105,13 +106,17 @@ class SimBackend:
         robot: footprint and twist limits of the simulated Jackal.
         lidar: the front laser.
         seed: base seed of the simulator's noise generator.
+        plugins: the folder of the model plugins worlds name (DynaBARN's ``easylibobs_<k>.so``,
+            ``sim.sdf.load_world(plugins=)``): their models are the world's moving obstacles,
+            which start at every reset's time 0; None: such a world does not load.
     """
 
     def __init__(self, robot: JackalConfig | None = None, lidar: LidarConfig | None = None,
-                 seed: int = 0) -> None:
+                 seed: int = 0, plugins: str | Path | None = None) -> None:
         self._robot = robot if robot is not None else JackalConfig()
         self._lidar = lidar if lidar is not None else LidarConfig()
         self._seed = seed
+        self._plugins = plugins
         self._sims: dict[str, ImperfectSimulator] = {}
         self._sim: ImperfectSimulator | None = None
         self._elapsed = 0.0  # own clock: sim.time never rewinds, so differences would drift
@@ -129,8 +134,8 @@ class SimBackend:
         sim = self._sims.get(world)
         if sim is None:
             # Perfect until a scenario brings imperfections (sim/imperfections.py).
-            sim = ImperfectSimulator(load_world(resolve_world(world)), self._robot, self._lidar,
-                                     self._seed)
+            sim = ImperfectSimulator(load_world(resolve_world(world), plugins=self._plugins),
+                                     self._robot, self._lidar, self._seed)
             self._sims[world] = sim
         self._sim = sim
         return sim.world

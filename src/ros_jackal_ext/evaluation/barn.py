@@ -25,18 +25,30 @@ Every finished run is appended to ``OUT/runs.jsonl`` (samples, return, last plan
 round-trip exactly), so ``--resume`` continues an interrupted sweep and rebuilds the same
 records. When every requested run is in, the standard result directory is written by
 ``results.write_result_dir`` (BARN's columns through its ``extra``), then ``summary.json``.
+
+``--suite dynabarn`` is run.py's branch for world_idx 300-359 (DynaBARN, moving cylinders that
+Gazebo model plugins animate; ``--plugins DIR``, ``sim.sdf.load_world(plugins=)``): start
+(11, 0, yaw 3.14), goal (-20, 0) relative to it, i.e. (-9, 0), the same clock, 1 m and 100 s.
+Its optimal length is the 20 m straight line: run.py's ``GOAL_POSITION[0] - INIT_POSITION[0]``
+is -31 m (a relative x minus an absolute one), with which ``np.clip(t, -31, -124)`` is always
+-124 and every success scores 0.125. The cylinders move from the run's reset (sim time 0, the
+phase Gazebo has when the world loads; docs/evaluation.md "DynaBARN" says why), through the
+simulator's own world actors, so their motion follows the run's sim clock. The journal records
+the plugins by content; the figures draw the walls (``OUT/worlds/world_<i>.world``, what
+``compare`` redraws) and each cylinder's track.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import hashlib
 import json
 import math
 import os
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -50,16 +62,25 @@ if TYPE_CHECKING:
     from ros_jackal_ext.evaluation.path_sets import TestPath
     from ros_jackal_ext.evaluation.score import RunRecord
 
-__all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "JOURNAL", "ROW_PRESET", "SUMMARY_KEYS",
-           "BarnOutcome", "BarnSettings", "BarnWorld", "ProtocolClock", "add_parser",
-           "barn_columns", "barn_markdown", "barn_outcome", "barn_score", "barn_summary",
-           "grid_to_metres", "load_barn_worlds", "optimal_length", "parse_ids", "reference_path",
-           "report_line", "run_barn", "start_pose"]
+__all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "DYNABARN_GOAL", "DYNABARN_LENGTH_M",
+           "DYNABARN_START", "JOURNAL", "ROW_PRESET", "SUITES", "SUMMARY_KEYS", "BarnOutcome",
+           "BarnSettings", "BarnWorld", "ProtocolClock", "add_parser", "barn_columns",
+           "barn_markdown", "barn_outcome", "barn_score", "barn_summary", "grid_to_metres",
+           "load_barn_worlds", "optimal_length", "parse_ids", "plugins_sha256", "reference_path",
+           "report_line", "run_barn", "start_pose", "suite_plugins"]
 
 BARN_START = (-2.25, 3.0, 1.57)
 """run.py's INIT_POSITION: x (m), y (m), yaw (rad)."""
 BARN_GOAL = (-2.25, 13.0)
 """run.py's goal: (0, 10) relative to the start."""
+DYNABARN_START = (11.0, 0.0, 3.14)
+"""run.py's INIT_POSITION for world_idx >= 300: outside the field, facing -x."""
+DYNABARN_GOAL = (-9.0, 0.0)
+"""run.py's GOAL_POSITION (-20, 0), relative to the start."""
+DYNABARN_LENGTH_M = 20.0
+"""The straight line from start to goal (run.py's own -31 m is a sign error: module docstring)."""
+SUITES = ("static", "dynabarn")
+"""``--suite``: BARN's 300 static worlds, or DynaBARN's 60 with moving cylinders."""
 CLOCK_START_M = 0.1
 SUCCESS_RADIUS_M = 1.0
 TIME_LIMIT_S = 100.0
@@ -99,15 +120,21 @@ def optimal_length(cells: np.ndarray) -> float:
 
 @dataclass(frozen=True)
 class BarnWorld:
-    """One checked world of a BARN folder: its files, reference path and optimal length."""
+    """One checked world of a BARN folder: its files, reference path, optimal length, protocol."""
 
     idx: int
     world: Path
-    path_file: Path
+    path_file: Path | None
+    """The reference path's file; None for DynaBARN, which has none."""
     reference: np.ndarray
-    """Start, reference path (m), goal: [N + 2, 2]."""
+    """Start, reference path (m), goal: [N + 2, 2] (DynaBARN: start and goal)."""
     length: float
     """Optimal path length (m)."""
+    start: tuple[float, float, float] = BARN_START
+    """The protocol's start, before any jitter."""
+    goal: tuple[float, float] = BARN_GOAL
+    plugins: Path | None = None
+    """DynaBARN: the folder of the plugins that move its cylinders."""
 
     @property
     def name(self) -> str:
@@ -191,23 +218,28 @@ def read_path_cells(path_file: Path, idx: int) -> np.ndarray:
     return cells
 
 
-def load_barn_worlds(directory: Path, ids: Sequence[int] | None) -> list[BarnWorld]:
+def load_barn_worlds(directory: Path, ids: Sequence[int] | None,
+                     plugins: Path | None = None) -> list[BarnWorld]:
     """Check and load ``world_<i>.world`` and ``path_files/path_<i>.npy`` of every id.
 
-    ``ids`` None: every ``world_<i>.world`` in ``directory``. Everything is checked before the
-    first run, so a sweep does not stop at world 73 for a file that was never there.
+    ``ids`` None: every ``world_<i>.world`` in ``directory``. ``plugins``: the worlds are
+    DynaBARN's, without path files, each loaded with the plugins that move its cylinders.
+    Everything is checked before the first run, so a sweep does not stop at world 73 for a file
+    that was never there (or a plugin: a missing one is named with its world and model).
 
     Raises:
         ConfigError: no such folder, an id without its world or path file, an unreadable or
             malformed path file (named).
         WorldError: a world that does not load (raised by ``sim.sdf.load_world``, naming it).
     """
-    from ros_jackal_ext.sim.sdf import load_world
-
     folder = Path(directory)
     if not folder.is_dir():
-        msg = "expected a folder holding world_<i>.world and path_files/path_<i>.npy"
+        msg = ("expected a folder holding world_<i>.world and path_files/path_<i>.npy"
+               if plugins is None else "expected a folder holding world_<i>.world")
         raise ConfigError(msg, where=folder, field="--worlds")
+    if plugins is not None and not plugins.is_dir():
+        msg = "expected the folder of the plugins the worlds name (easylibobs_<k>.so)"
+        raise ConfigError(msg, where=plugins, field="--plugins")
     present = sorted(int(m.group(1)) for f in folder.iterdir()
                      if (m := _WORLD_RE.fullmatch(f.name)) is not None)
     if ids is None:
@@ -222,21 +254,58 @@ def load_barn_worlds(directory: Path, ids: Sequence[int] | None) -> list[BarnWor
             span = f"{present[0]}-{present[-1]} ({len(present)} worlds)" if present else "none"
             msg = f"expected id {idx} in the folder (ids there: {span}), got no such file"
             raise ConfigError(msg, where=world, field="--ids")
-        path_file = folder / "path_files" / f"path_{idx}.npy"
-        cells = read_path_cells(path_file, idx)
-        load_world(world)  # a world that fails to load fails here, named, before any run
-        worlds.append(BarnWorld(idx, world.resolve(), path_file.resolve(),
-                                reference_path(cells), optimal_length(cells)))
+        worlds.append(_static_world(world, idx) if plugins is None
+                      else _dynabarn_world(world, idx, plugins))
     return worlds
 
 
-def start_pose(seed: int, idx: int, run: int, runs: int) -> tuple[float, float, float]:
-    """The start of run ``run`` of world ``idx``: BARN's, jittered only when ``runs`` > 1.
+def _static_world(world: Path, idx: int) -> BarnWorld:
+    """A BARN world with its reference path, both checked (a failing world is named here)."""
+    from ros_jackal_ext.sim.sdf import load_world
+
+    path_file = world.parent / "path_files" / f"path_{idx}.npy"
+    cells = read_path_cells(path_file, idx)
+    load_world(world)  # a world that fails to load fails here, named, before any run
+    return BarnWorld(idx, world.resolve(), path_file.resolve(), reference_path(cells),
+                     optimal_length(cells))
+
+
+def _dynabarn_world(world: Path, idx: int, plugins: Path) -> BarnWorld:
+    """A DynaBARN world, loaded with its plugins (a missing one fails here, named)."""
+    from ros_jackal_ext.sim.sdf import load_world
+
+    load_world(world, plugins=plugins)
+    line = np.array([DYNABARN_START[:2], DYNABARN_GOAL], dtype=np.float64)
+    return BarnWorld(idx, world.resolve(), None, line, DYNABARN_LENGTH_M, DYNABARN_START,
+                     DYNABARN_GOAL, plugins.resolve())
+
+
+_PLUGIN_RE = re.compile(rb"<plugin\b[^>]*?\bfilename\s*=\s*['\"]([^'\"]+)['\"]")
+
+
+def plugins_sha256(plugins: Path, worlds: Sequence[Path]) -> str:
+    """SHA-256 over the plugin files the worlds name: each name and its content's SHA-256.
+
+    What a resumable DynaBARN sweep records: the trajectories exist only in these files, so a
+    plugin rebuilt or replaced between two runs would give a resumed sweep two benchmarks.
+    Read after :func:`load_barn_worlds`, which has checked every model's plugin.
+    """
+    names = sorted({m.decode() for w in worlds for m in _PLUGIN_RE.findall(w.read_bytes())})
+    digest = hashlib.sha256()
+    for name in names:
+        content = hashlib.sha256((plugins / name).read_bytes()).digest()
+        digest.update(name.encode() + b"\0" + content)
+    return digest.hexdigest()
+
+
+def start_pose(seed: int, idx: int, run: int, runs: int,
+               base: tuple[float, float, float] = BARN_START) -> tuple[float, float, float]:
+    """The start of run ``run`` of world ``idx``: ``base``, jittered only when ``runs`` > 1.
 
     The jitter (uniform, +-0.05 m in x and y, +-0.05 rad) is drawn from (seed, world, run), so a
     resumed sweep and any subset of ids give every run the start it had in the full sweep.
     """
-    x, y, yaw = BARN_START
+    x, y, yaw = base
     if runs <= 1:
         return x, y, yaw
     rng = np.random.default_rng([seed, idx, run])
@@ -382,12 +451,24 @@ def report_line(summary: dict[str, Any]) -> str:
             f"Avg Timeout: {summary['avg_timeout']:.4f}")
 
 
-def barn_markdown(rows: Sequence[dict[str, str]], summary: dict[str, Any]) -> str:
-    """results.md's BARN part: the five averages with the CI, and one line per world."""
+_HEADINGS = {"BARN": "BARN Challenge protocol", "DynaBARN": "DynaBARN protocol"}
+_NOTES = {"BARN": "", "DynaBARN": (
+    "t_opt is the 20 m straight line from (11, 0) to (-9, 0) over 2 m/s: run.py's own path "
+    "length, GOAL_POSITION[0] - INIT_POSITION[0] = -31 m, is a sign error (with it every "
+    "success would score 0.125). The cylinders move from the reset (sim time 0).\n\n")}
+
+
+def barn_markdown(rows: Sequence[dict[str, str]], summary: dict[str, Any],
+                  suite: str = "BARN") -> str:
+    """results.md's BARN part: the five averages with the CI, and one line per world.
+
+    ``suite``: ``BARN`` or ``DynaBARN`` (its heading, and the note on its path length).
+    """
     low, high = summary["success_ci95"]
-    lines = ["## BARN Challenge protocol (run.py / report_test.py)", "",
+    lines = [f"## {_HEADINGS[suite]} (run.py / report_test.py)", "",
              "Times here run from the robot's first motion to the goal, as run.py's clock does; "
              "the thesis tables above count from the reset.", "",
+             *([_NOTES[suite].rstrip("\n"), ""] if _NOTES[suite] else []),
              "| Avg Time (s) | Avg Metric | Avg Success (95 % CI) | Avg Collision | Avg Timeout "
              "| Runs |", "|---:|---:|---:|---:|---:|---:|",
              f"| {summary['avg_time']:.4f} | {summary['avg_metric']:.4f} | "
@@ -428,22 +509,55 @@ class BarnSettings:
     label: str = ""
     lookahead: float | None = None
     """Local goal distance along the plan (m; None: PlannerConfig's 1 m); with a planner."""
+    suite: str = "static"
+    """One of :data:`SUITES`."""
+    plugins: Path | None = None
+    """``--plugins``: DynaBARN's plugin folder (only with that suite)."""
+
+
+def suite_plugins(settings: BarnSettings) -> Path | None:
+    """The plugin folder the suite loads its worlds with: DynaBARN's, None for the static one.
+
+    Raises:
+        ConfigError: an unknown suite, DynaBARN without ``--plugins`` or through ``--backend
+            ros`` (the sim node loads no plugins), ``--plugins`` with the static suite.
+    """
+    if settings.suite not in SUITES:
+        msg = f"expected one of {', '.join(SUITES)}, got {settings.suite!r}"
+        raise ConfigError(msg, where="barn", field="--suite")
+    if settings.suite == "static":
+        if settings.plugins is not None:
+            msg = "expected no --plugins with the static suite (its worlds have none)"
+            raise ConfigError(msg, where="barn", field="--plugins")
+        return None
+    if settings.plugins is None:
+        msg = "expected --plugins DIR, the folder of the easylibobs_<k>.so the worlds name"
+        raise ConfigError(msg, where="barn", field="--plugins")
+    if settings.backend != "sim":
+        msg = "expected --backend sim with --suite dynabarn (the ROS sim node loads no plugins)"
+        raise ConfigError(msg, where="barn", field="--backend")
+    return Path(settings.plugins)
 
 
 def _journal_header(settings: BarnSettings, worlds: Sequence[BarnWorld]) -> dict[str, Any]:
     """What a resumed sweep must match: everything that changes a run's result.
 
     The model is recorded by content (``model_sha256``), not only by path: a file overwritten
-    between two runs of a sweep would otherwise give a resumed sweep of two models.
+    between two runs of a sweep would otherwise give a resumed sweep of two models. DynaBARN
+    adds its suite and plugins (folder and :func:`plugins_sha256`); a static header is as it was.
     """
     from ros_jackal_ext.navigation.dwa import driver_sha256
 
+    plugins = worlds[0].plugins if worlds else None
+    suite = {} if plugins is None else {
+        "suite": settings.suite, "plugins": str(plugins),
+        "plugins_sha256": plugins_sha256(plugins, [w.world for w in worlds])}
     return {"barn": 1, "model": str(settings.model),
             "model_sha256": driver_sha256(settings.model),
             "worlds": str(settings.worlds.resolve()),
             "ids": [w.idx for w in worlds], "runs": settings.runs, "seed": settings.seed,
             "planner": settings.planner, "backend": settings.backend,
-            **({} if settings.lookahead is None else {"lookahead": settings.lookahead})}
+            **({} if settings.lookahead is None else {"lookahead": settings.lookahead}), **suite}
 
 
 ENTRY_LISTS = ("start", "times", "poses", "collided", "plan")
@@ -467,6 +581,11 @@ def _entry_problem(entry: Any) -> str | None:
     n = len(entry["times"])
     if n < 1 or len(entry["poses"]) != n or len(entry["collided"]) != n:
         return f"expected as many poses and contacts as times (>= 1), got {n} times"
+    dynamic = entry.get("dynamic", [False] * n)
+    if not isinstance(dynamic, list) or len(dynamic) != n:
+        return "expected as many contact kinds (dynamic) as times"
+    if not isinstance(entry.get("tracks", {}), dict):
+        return "expected a mapping for tracks"
     return None
 
 
@@ -559,32 +678,44 @@ def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld],
     return file, {}
 
 
-def _test_path(world: BarnWorld, start: tuple[float, float, float] = BARN_START,
+def _test_path(world: BarnWorld, start: tuple[float, float, float] | None = None,
                description: str = "") -> TestPath:
+    """The runner's path: the world's start (or ``start``, a jittered one) and goal."""
     from ros_jackal_ext.evaluation.path_sets import TestPath
 
-    return TestPath(world.name, start, BARN_GOAL, world.length, str(world.world), description)
+    return TestPath(world.name, world.start if start is None else start, world.goal,
+                    world.length, str(world.world), description)
 
 
 def _entry(idx: int, run: int, start: tuple[float, float, float], record: RunRecord
            ) -> dict[str, Any]:
+    """A run as a journal line; with moving obstacles also their contact kinds and tracks."""
     s = record.samples
-    return {"world_idx": idx, "run": run, "start": list(start), "times": s.times.tolist(),
-            "poses": s.poses.tolist(), "collided": [bool(c) for c in s.collided],
-            "return": record.episode_return, "plan": np.asarray(record.plan).tolist()}
+    entry = {"world_idx": idx, "run": run, "start": list(start), "times": s.times.tolist(),
+             "poses": s.poses.tolist(), "collided": [bool(c) for c in s.collided],
+             "return": record.episode_return, "plan": np.asarray(record.plan).tolist()}
+    if s.dynamic is not None:
+        entry["dynamic"] = [bool(d) for d in s.dynamic]
+        entry["tracks"] = {name: xy.tolist() for name, xy in record.tracks.items()}
+    return entry
 
 
 def _record(world: BarnWorld, entry: dict[str, Any]) -> tuple[RunRecord, BarnOutcome]:
     """A journal entry back to the runner's record (measured again) and its outcome."""
     from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure
 
+    dynamic = entry.get("dynamic")
     samples = RunSamples(np.asarray(entry["times"], dtype=np.float64),
                          np.asarray(entry["poses"], dtype=np.float64).reshape(-1, 3),
-                         np.asarray(entry["collided"], dtype=bool), BARN_GOAL)
+                         np.asarray(entry["collided"], dtype=bool), world.goal,
+                         None if dynamic is None else np.asarray(dynamic, dtype=bool))
     plan = np.asarray(entry["plan"], dtype=np.float64).reshape(-1, 2)
+    tracks = {str(name): np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+              for name, xy in entry.get("tracks", {}).items()}
     record = RunRecord(_test_path(world), int(entry["run"]), samples,
-                       measure(samples, SUCCESS_RADIUS_M), entry["return"], plan)
-    return record, barn_outcome(samples.times, samples.poses, samples.collided, world.length)
+                       measure(samples, SUCCESS_RADIUS_M), entry["return"], plan, tracks)
+    return record, barn_outcome(samples.times, samples.poses, samples.collided, world.length,
+                                world.goal)
 
 
 ROW_PRESET = "movebase"
@@ -613,6 +744,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     Raises:
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
     """
+    from ros_jackal_ext.envs.backends import SimBackend
     from ros_jackal_ext.evaluation.runner import (
         CLOCK_START_S,
         bag_name,
@@ -627,8 +759,9 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
         msg = f"expected an integer >= 1, got {settings.runs}"
         raise ConfigError(msg, where="barn", field="--runs")
     planner, recovery = planner_mode(settings.planner, settings.lookahead, "barn")
+    plugins = suite_plugins(settings)
     ids = parse_ids(settings.ids) if settings.ids is not None else None
-    worlds = load_barn_worlds(settings.worlds, ids)
+    worlds = load_barn_worlds(settings.worlds, ids, plugins)
     policy = load_driver(settings.model)  # a bad model fails before OUT is touched
     journal, done = _open_journal(settings, worlds, log)
     todo = [(w, run) for w in worlds for run in range(settings.runs) if (w.idx, run) not in done]
@@ -644,14 +777,15 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     if done:
         log(f"resuming: {len(done)} runs in {journal}, {len(todo)} to go")
     if todo:
-        backend = driver_backend(settings.backend, policy.time_step)
+        backend = (driver_backend(settings.backend, policy.time_step) if plugins is None
+                   else SimBackend(plugins=plugins))  # the worlds' cylinders: its actors
         score = barn_score()
         env, tap = make_eval_env(backend, score, policy.time_step,
                                  success_radius=SUCCESS_RADIUS_M)
         stack = NavigationStack(policy, env.config, planner, recovery)
         try:
             for w, run in todo:
-                start = start_pose(settings.seed, w.idx, run, settings.runs)
+                start = start_pose(settings.seed, w.idx, run, settings.runs, w.start)
                 recorder = None
                 if settings.record_bags is not None:
                     from ros_jackal_ext.bags.recorder import BagRecorder
@@ -665,7 +799,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
                     record = run_path(env, tap, stack, _test_path(w, start), run, score,
                                       seed=settings.seed + run, success_radius=SUCCESS_RADIUS_M,
                                       recorder=recorder, clock_s=CLOCK_START_S,
-                                      until=ProtocolClock())
+                                      until=ProtocolClock(w.goal))
                 finally:
                     if recorder is not None:
                         recorder.close()
@@ -691,6 +825,10 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
     from ros_jackal_ext.navigation.stack import planner_mode
 
     planner, _ = planner_mode(settings.planner, settings.lookahead, "barn")
+    out = Path(settings.out)
+    suite = "BARN" if settings.suite == "static" else "DynaBARN"
+    if settings.suite == "dynabarn":
+        worlds = [_walls_copy(w, out) for w in worlds]
 
     records, extra, described = [], [], []
     for w in worlds:
@@ -708,11 +846,10 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
                    + (f"; the {FIGURE_RUNS} worst runs shown" if len(outcomes) > FIGURE_RUNS
                       else ""))
         described.append(_test_path(w, description=(
-            f"BARN t_opt {w.length / OPTIMAL_SPEED:.2f} s; {verdict}")))
-    out = Path(settings.out)
+            f"{suite} t_opt {w.length / OPTIMAL_SPEED:.2f} s; {verdict}")))
     listing = out / "paths.yaml"  # compare redraws the worlds from it
     path_set = PathSet(tuple(_test_path(w) for w in worlds), "")
-    atomic_write_text(listing, format_paths(path_set, "BARN worlds of this sweep (barn)."))
+    atomic_write_text(listing, format_paths(path_set, f"{suite} worlds of this sweep (barn)."))
     name = Path(settings.model).name.removesuffix(".safetensors")
     label = settings.label or (name if settings.planner == "none" else
                                f"{name} + {settings.planner}")
@@ -720,16 +857,32 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
             "worlds": str(settings.worlds.resolve()), "ids": settings.ids or "all",
             "runs": settings.runs, "seed": settings.seed, "planner": settings.planner,
             **({} if planner is None else {"lookahead": planner.lookahead}),
-            "backend": settings.backend, "protocol": "barn",
+            "backend": settings.backend,
+            "protocol": "barn" if settings.suite == "static" else settings.suite,
+            **({} if settings.plugins is None else {"plugins": str(settings.plugins.resolve())}),
             "preset": ROW_PRESET, "label": label, "source": "live"}
     rows = [dict(r) for r in write_result_dir(
         records, out, paths=PathSet(tuple(described), ""), score=preset(ROW_PRESET), meta=meta,
-        title=f"BARN Challenge protocol: {Path(settings.model).name} on {len(worlds)} worlds",
+        title=f"{_HEADINGS[suite]}: {Path(settings.model).name} on {len(worlds)} worlds",
         extra=extra, figure_order="metric", optimal={w.name: w.reference for w in worlds},
-        notes=barn_markdown(extra, barn_summary(extra)))]
+        notes=barn_markdown(extra, barn_summary(extra), suite))]
     summary = barn_summary(rows)
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     return summary
+
+
+def _walls_copy(world: BarnWorld, out: Path) -> BarnWorld:
+    """``world`` as the result writer draws it: DynaBARN's walls, ``OUT/worlds/world_<i>.world``.
+
+    The writer (and ``compare``, from paths.yaml) loads each path's world without plugins, which
+    a DynaBARN world refuses; its cylinders are drawn as the runs' tracks instead.
+    """
+    from ros_jackal_ext.sim.sdf import load_world, save_world
+
+    walls = out / "worlds" / world.world.name
+    walls.parent.mkdir(exist_ok=True)
+    save_world(replace(load_world(world.world, plugins=world.plugins), actors=()), walls)
+    return replace(world, world=walls.resolve())
 
 
 # -- the command ----------------------------------------------------------------------------------
@@ -740,7 +893,13 @@ def add_parser(subparsers: Any) -> None:
         "barn", help="the BARN Challenge protocol on its worlds (run.py / report_test.py)")
     p.add_argument("--model", required=True, help=MODEL_HELP)
     p.add_argument("--worlds", type=Path, required=True,
-                   help="folder with world_<i>.world and path_files/path_<i>.npy")
+                   help="folder with world_<i>.world and path_files/path_<i>.npy (dynabarn: "
+                        "world_<i>.world)")
+    p.add_argument("--suite", default="static", choices=SUITES,
+                   help="static (default): BARN's worlds 0-299 | dynabarn: DynaBARN's moving "
+                        "cylinders (run.py's worlds 300-359 as 0-59; needs --plugins)")
+    p.add_argument("--plugins", type=Path, default=None, metavar="DIR",
+                   help="dynabarn: folder of the easylibobs_<k>.so plugins the worlds name")
     p.add_argument("--ids", default=None,
                    help="e.g. 0-49,60,70-79 (inclusive ranges; default: every world there)")
     p.add_argument("--runs", type=int, default=1,
@@ -763,7 +922,8 @@ def add_parser(subparsers: Any) -> None:
 def _barn(args: argparse.Namespace) -> int:
     summary = run_barn(BarnSettings(args.model, args.worlds, args.out, args.ids, args.runs,
                                     args.seed, args.planner, args.record_bags, args.resume,
-                                    args.backend, args.label, args.lookahead))
+                                    args.backend, args.label, args.lookahead, args.suite,
+                                    args.plugins))
     print(report_line(summary))
     low, high = summary["success_ci95"]
     print(f"success 95 % CI {low:.3f}-{high:.3f} over {summary['runs']} runs -> {args.out}/"
