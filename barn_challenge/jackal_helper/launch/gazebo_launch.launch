@@ -4,7 +4,9 @@
      run.py launches it as:  roslaunch .../gazebo_launch.launch world_name:=W gui:=false
      The challenge spawns at the origin and teleports to (-2.25, 3, 1.57); we spawn there, so the
      teleport moves nothing and odom (which starts at the spawn) puts the goal (0, 10) at the world
-     point (-2.25, 13) either way. real_time_factor 10: sim time runs ten times the wall clock. -->
+     point (-2.25, 13) either way. real_time_factor 10 and paced: sim time runs at most ten times
+     the wall clock and holds every 0.2 s for nav_node's /cmd_vel (up to 1 s of wall time), so
+     run.py, which polls on sim time, never sees a controller outrun by the clock. -->
 <launch>
   <arg name="use_sim_time" default="true"/>
   <arg name="gui" default="false" doc="true opens RViz (our GUI)"/>
@@ -17,6 +19,7 @@
   <arg name="y" default="3"/>
   <arg name="yaw" default="1.57"/>
   <arg name="real_time_factor" default="10"/>
+  <arg name="paced" default="true" doc="false: the plain real-time sim (docs/barn_challenge.md's unpaced rows)"/>
 
   <include file="$(find ros_jackal_ext)/launch/sim.launch">
     <arg name="world_name" value="$(arg world_name)"/>
@@ -27,5 +30,6 @@
     <arg name="y" value="$(arg y)"/>
     <arg name="yaw" value="$(arg yaw)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="paced" value="$(arg paced)"/>
   </include>
 </launch>

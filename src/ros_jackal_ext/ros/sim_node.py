@@ -9,6 +9,21 @@ Modes:
     real-time (``~realtime`` true): physics runs in ``~realtime_period`` ticks at
         ``~real_time_factor`` times wall speed (1x, like Gazebo, by default) while unpaused; for
         demos, RViz, the policy node, and (faster than real time) whole navigation stacks.
+    paced real-time (``~realtime`` and ``~paced`` true): real time at up to
+        ``~real_time_factor``, but the clock holds at every control-period boundary (multiples
+        of ``~lockstep_period`` on /clock) until a ``/cmd_vel`` has arrived since the previous
+        boundary, for at most ``~paced_wait`` wall seconds. For a client that polls on sim time
+        (the BARN Challenge's run.py, docs/barn_challenge.md) against a controller slower than
+        the factor allows: without the hold, a controller that needs 45 ms of wall time per
+        period falls 0.45 s of sim time behind at factor 10 and its commands time out. A
+        controller whose clock-driven timer fires at the boundaries (one created while the
+        clock holds, as nav_node's) then computes from the boundary's state while the clock
+        waits for it, as in lock-step. Past the deadline the clock goes on under the usual
+        command timeout (a command older than ``~cmd_timeout`` brakes), with a throttled
+        warning if the previous boundary had its command (a late controller; none when idle).
+        Pacing never stops the clock: with no controller, or nav_node idle (it publishes
+        nothing between goals), it advances one period per ``~paced_wait`` (0.2 s of sim time
+        per wall second by default), so teleports and start-up waits on sim time still end.
     lock-step (``~realtime`` false): every ``/gazebo/unpause_physics`` runs exactly one control
         period (``~lockstep_period``) as fast as the CPU allows, then the node pauses itself. The
         period consumes the one ``/cmd_vel`` received since the previous period ended (waiting at
@@ -21,6 +36,7 @@ Parameters (read once at start into :class:`SimNodeConfig`):
     ~realtime (bool, true), ~realtime_period (float, 0.02 s), ~real_time_factor (float, 1; in
     (0, 1000]: 10 runs ten sim seconds per wall second), ~lockstep_period (float, 0.2 s),
     ~cmd_timeout (float, 0.25 s sim time), ~cmd_wait (float, 1.0 s wall),
+    ~paced (bool, false), ~paced_wait (float, 1.0 s wall): the paced real-time mode,
     ~spawn_x, ~spawn_y, ~spawn_yaw (float, 0 m, 0 m, 0 rad): where reset_world puts the robot.
     ~domain_randomization (str, ""), ~randomization_seed (int, 0): rehearsal imperfections (a
     preset and/or KEY=VALUE pairs, as ``evaluate --perturb``) drawn at start, reset_world and
@@ -84,7 +100,7 @@ from visualization_msgs.msg import MarkerArray
 
 from ros_jackal_ext import ros_names
 from ros_jackal_ext.config import from_dict, spec
-from ros_jackal_ext.errors import RosJackalExtError
+from ros_jackal_ext.errors import ConfigError, RosJackalExtError
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import dynamic_ros, msgs
@@ -97,6 +113,9 @@ from ros_jackal_ext.sim.sdf import load_world
 __all__ = ["SimNode", "SimNodeConfig", "main"]
 
 MODEL_NAME = "jackal"
+BOUNDARY_EPS = 1e-9
+"""A paced boundary is reached within this many sim seconds (the last tick lands on it up to
+float rounding; less than half of /clock's nanosecond, so its stamp is the boundary's)."""
 
 
 @dataclass(frozen=True)
@@ -116,6 +135,10 @@ class SimNodeConfig:
                               "jackal_control's cmd_vel_timeout", low=0.0, low_open=True)
     cmd_wait: float = spec(1.0, doc="lock-step: longest wall wait for a fresh command (s)",
                            low=0.0, high=60.0)
+    paced: bool = spec(False, doc="real-time mode: hold the clock at every lockstep_period "
+                       "boundary until a command has arrived (see the module docstring)")
+    paced_wait: float = spec(1.0, doc="paced: longest wall hold at a boundary (s)", low=0.0,
+                             low_open=True, high=60.0)
     spawn_x: float = spec(0.0, doc="reset_world position x (m)")
     spawn_y: float = spec(0.0, doc="reset_world position y (m)")
     spawn_yaw: float = spec(0.0, doc="reset_world heading (rad)")
@@ -140,7 +163,12 @@ def read_params() -> SimNodeConfig:
     raw.pop("scenario", None)  # the ROS backend's per-episode draws, read at each teleport
     if "world_name" in raw:  # jackal_gazebo's argument name
         raw.setdefault("world", raw.pop("world_name"))
-    return from_dict(SimNodeConfig, raw, where=f"{rospy.get_name()} ~params")
+    where = f"{rospy.get_name()} ~params"
+    config = from_dict(SimNodeConfig, raw, where=where)
+    if config.paced and not config.realtime:  # lock-step already waits for every command
+        msg = "expected realtime true with paced true, got realtime false"
+        raise ConfigError(msg, where=where, field="paced")
+    return config
 
 
 class SimNode:
@@ -157,6 +185,8 @@ class SimNode:
         self._cmd = (0.0, 0.0)
         self._cmd_time = -math.inf
         self._cmd_fresh = False
+        self._boundary = 1  # paced: the next boundary is _boundary * lockstep_period
+        self._answered = False  # paced: the previous boundary had its command
         self._rehearsal = parse_perturbation(config.domain_randomization.split(),
                                              where=f"{rospy.get_name()}/domain_randomization")
         self._rehearsal_rng = np.random.default_rng(config.randomization_seed)
@@ -234,8 +264,7 @@ class SimNode:
                 self._publish_state(collided)
 
     def _run_realtime(self) -> None:
-        tick = self.config.realtime_period
-        wall_tick = tick / self.config.real_time_factor
+        cfg = self.config
         deadline = time.monotonic()
         while not rospy.is_shutdown():
             with self._cv:
@@ -243,6 +272,15 @@ class SimNode:
                     self._cv.wait(timeout=0.5)
                     deadline = time.monotonic()
                     continue
+                tick = cfg.realtime_period
+                if cfg.paced:
+                    left_in_period = self._boundary * cfg.lockstep_period - self.now
+                    if left_in_period <= BOUNDARY_EPS:
+                        self._hold()
+                        deadline = time.monotonic()  # the hold is not time to catch up
+                        continue
+                    tick = min(tick, left_in_period)  # land on the boundary
+                wall_tick = tick / cfg.real_time_factor
                 deadline += wall_tick
                 # Rate limit on a condition wait (a command wakes it; it waits again).
                 while (left := deadline - time.monotonic()) > 0 and not rospy.is_shutdown():
@@ -251,6 +289,25 @@ class SimNode:
                     continue
                 deadline = max(deadline, time.monotonic() - wall_tick)  # never try to catch up
                 self._publish_state(self._advance(tick))
+
+    def _hold(self) -> None:
+        """Paced: at a boundary, wait (lock held by the caller) for the period's command.
+
+        Ends at once if a command arrived since the previous boundary, else on the first one,
+        on a pause (the boundary is held again after the unpause) or after ``~paced_wait``.
+        """
+        cfg = self.config
+        self._cv.wait_for(lambda: self._cmd_fresh or self._paused or rospy.is_shutdown(),
+                          timeout=cfg.paced_wait)
+        if self._paused and not self._cmd_fresh:
+            return
+        if not self._cmd_fresh and self._answered:
+            rospy.logwarn_throttle(
+                5.0, f"{rospy.get_name()}: paced: no /cmd_vel within {cfg.paced_wait:g} s of "
+                f"wall time at t = {self.now:.2f} s: the clock goes on (a controller that "
+                "stopped or falls behind)")
+        self._answered, self._cmd_fresh = self._cmd_fresh, False
+        self._boundary += 1
 
     def _advance(self, duration: float) -> bool:
         """Run ``duration`` s under the command timeout: the command holds until it is too old."""
@@ -264,9 +321,6 @@ class SimNode:
 
     def _publish_state(self, collided: bool) -> None:
         sim, t = self._sim, self.now
-        clock = Clock()
-        clock.clock = conv.stamp(t)
-        self._clock_pub.publish(clock)
         self._collision_pub.publish(Bool(bool(collided or sim.in_contact)))
         self._count_pub.publish(UInt32(sim.collision_count))
         self._publish_dynamic(t)
@@ -279,6 +333,11 @@ class SimNode:
         self._scan_pub.publish(conv.scan_message(sim.scan(), sim.lidar, t, period))
         if self._footprint_pub.get_num_connections():  # RViz places a polygon once, at its stamp
             self._footprint_pub.publish(conv.footprint(sim.robot, t))
+        # The clock last: a node whose sim-time timer it wakes (nav_node at a paced boundary)
+        # finds the state of that instant already sent.
+        clock = Clock()
+        clock.clock = conv.stamp(t)
+        self._clock_pub.publish(clock)
 
     def _publish_dynamic(self, t: float) -> None:
         """/gazebo/model_states, /collision_dynamic and the moving markers (ros/dynamic_ros.py)."""
