@@ -5,10 +5,9 @@ does, through ``barn_challenge/jackal_helper``'s ``gazebo_launch.launch`` (the s
 ``move_base_DWA.launch`` (nav_node, barn+dwa with the recovery). Its success and metric must be
 those of ``ros_jackal_ext barn --model barn+dwa --planner recovery`` on the same worlds.
 
-Asserted: jackal_helper is where run.py looks, and each run at real_time_factor 10 finishes with
-a run.py status scored by run.py's formulas. The agreement with barn is an xfail: nav_node under
-the real-time sim acts on percepts one compute time (~45 ms wall) old, which barn's lock-step
-runs never do, so runs collide or crawl (docs/barn_challenge.md, "Agreement").
+Asserted: jackal_helper is where run.py looks, each run at real_time_factor 10 finishes with a
+run.py status scored by run.py's formulas, and agrees with barn's: the paced sim holds the clock
+for nav_node's ~45 ms of wall compute per period (docs/barn_challenge.md, "Agreement").
 """
 
 from __future__ import annotations
@@ -129,10 +128,6 @@ def test_the_harness_finishes_every_run_and_scores_it_as_run_py(
 @pytest.mark.ros
 @pytest.mark.slow
 @pytest.mark.shared
-@pytest.mark.xfail(reason="nav_node under the real-time sim acts on percepts one control period "
-                          "old (~45 ms of wall compute: 0.45 s of sim at factor 10), which barn's "
-                          "lock-step runs never do; its shield's 8 cm margin does not cover that "
-                          "(docs/barn_challenge.md, 'Agreement')", strict=False)
 @pytest.mark.parametrize("idx", IDS)
 def test_the_harness_gives_barns_outcome(idx: int, harness: dict[int, dict[str, Any]],
                                          barn: dict[int, dict[str, str]]) -> None:
