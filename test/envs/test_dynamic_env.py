@@ -39,6 +39,7 @@ def _env(world: str, **kw: object) -> MotionControlContinuousLaser:
                                         goal_position=(8.0, 8.0, 0.0), **kw)
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_a_count_uses_the_documented_defaults(room):
     env = _env(room, dynamic_obstacles=8)
     env.reset(seed=1)
@@ -114,6 +115,7 @@ def test_the_task_draws_do_not_depend_on_the_dynamic_obstacles(sixteen_worlds):
         assert (a["world"], a["start"], a["goal"]) == (b["world"], b["start"], b["goal"])
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_info_says_which_kind_the_last_contact_was(room):
     ram = {"count": 30, "radius": 0.4, "speed": 1.0}
     env = _env(room, dynamic_obstacles=ram, max_collision=10**6, max_step=400)

@@ -36,6 +36,7 @@ def _assert_infos_equal(ours: dict[str, Any], theirs: dict[str, Any], where: str
         assert np.array_equal(ours[key], value), f"{where}[{key}]"
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 @pytest.mark.parametrize("extra", [{}, {"dynamic_obstacles": 4}], ids=["static", "dynamic"])
 def test_matches_sync_vector_env_step_for_step(extra: dict[str, Any]) -> None:
     """2,000 steps of 6 robots: obs, rewards, flags and infos equal SyncVectorEnv's bit for bit."""

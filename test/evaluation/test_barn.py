@@ -210,6 +210,7 @@ def test_bad_planner_options_on_the_command_line_are_one_line(tmp_path, tiny_pol
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_a_recovery_sweep_records_its_planner_and_resumes_only_with_it(tmp_path):
     folder = barn_folder(tmp_path / "b")
     out = tmp_path / "out"

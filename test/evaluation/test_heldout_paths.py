@@ -35,6 +35,7 @@ def test_heldout_sets_are_random_tasks_with_their_clearance(name, count, clearan
     assert paths.clearance == pytest.approx(CIRCUMSCRIBED_RADIUS, abs=1e-3)
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_heldout_optimal_distances_still_match():
     for name in ("heldout_worlds", "heldout_race"):
         paths = load_paths(name)

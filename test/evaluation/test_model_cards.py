@@ -85,6 +85,7 @@ def run_logdir(tiny_policy, tmp_path_factory):
     return logdir, paths
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_card_round_trip_on_a_tiny_model(run_logdir, tmp_path):
     logdir, paths = run_logdir
     settings = ShipSettings(logdir, package_root() / "configs/td3_smoke.yaml", "tiny", paths,

@@ -121,6 +121,7 @@ def test_lookahead_needs_the_planner_and_a_valid_distance(tiny_policy, tmp_path)
     assert not (tmp_path / "b").exists()
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_evaluate_hands_a_standing_policy_to_the_recovery(tmp_path, still_policy):
     import json
 

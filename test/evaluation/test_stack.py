@@ -101,6 +101,7 @@ def test_a_recovery_needs_a_planner():
         NavigationStack(_Scripted([]), EnvConfig(), None, RecoveryConfig())
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 @pytest.mark.shared
 def test_driven_by_hand_it_reproduces_barn_on_five_challenge_worlds(tmp_path):
     """barn+dwa --planner recovery: the stack stepped by hand over the in-process backend.

@@ -204,6 +204,7 @@ def _brute_scan(pose: Pose2D, lidar: LidarConfig, boxes: list[np.ndarray],
     return np.clip(best, lidar.range_min, lidar.range_max)
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_the_lidar_sees_moving_obstacles_where_they_are_at_several_times():
     static = World("s", boxes=(Box("wall", 4.0, 0.0, 0.2, 0.3, 6.0),),
                    cylinders=(Cylinder("p", -2.0, 2.0, 0.3),), bounds=Bounds(-6, -6, 6, 6))

@@ -15,6 +15,8 @@ import subprocess
 import time
 from pathlib import Path
 
+import pytest
+
 from ros_jackal_ext.training.buffer_dir import BufferDir
 
 REPO = Path(__file__).resolve().parents[2]
@@ -59,6 +61,7 @@ def alive(pid: int) -> bool:
     return True
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_learner_and_isolated_actors_share_the_buffer_and_finish(tmp_path: Path) -> None:
     proc = launch(tmp_path, actors=2, max_steps=800, learner_gpu=True)
     out, _ = proc.communicate(timeout=300)
@@ -81,6 +84,7 @@ def test_learner_and_isolated_actors_share_the_buffer_and_finish(tmp_path: Path)
     assert {p.name for p in logs.iterdir()} == {"learner.log", "actor_0.log", "actor_1.log"}
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_ctrl_c_stops_every_container_cleanly(tmp_path: Path) -> None:
     proc = launch(tmp_path, actors=2, max_steps=1_000_000)
     buffer = BufferDir(tmp_path / "buffer")

@@ -5,6 +5,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+import pytest
 from conftest import cli, make_config, wait_for
 
 from ros_jackal_ext.rl_algos.nets import Actor
@@ -75,6 +76,7 @@ def test_back_pressure_waits_instead_of_dropping(tmp_path: Path, arena_world: Pa
     assert got == list(range(6))
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_actor_waits_for_the_learner_then_survives_kill_9(tmp_path: Path,
                                                           arena_world: Path) -> None:
     # A full folder (max_pending) stops the first actor at a known episode count however fast

@@ -8,6 +8,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 from ros_jackal_ext.atomic import is_temporary
 from ros_jackal_ext.training.buffer_dir import BufferDir
 from ros_jackal_ext.training.episode_file import EpisodeSpec, read_episode
@@ -35,6 +37,7 @@ while True:
 """
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_reader_only_ever_loads_complete_files(tmp_path: Path) -> None:
     buffer = BufferDir(tmp_path)
     spec = EpisodeSpec(RUN, 1, 724)

@@ -154,6 +154,7 @@ def test_a_second_learner_command_is_refused_in_one_line(tmp_path: Path,
         assert holder.poll() is None
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_a_second_actor_with_one_id_is_refused_another_id_is_not(tmp_path: Path) -> None:
     buffer = tmp_path / "buffer"
     first = cli("actor", "--buffer", str(buffer), "--id", "2")  # waits for a learner's config
@@ -213,6 +214,7 @@ def test_a_lock_path_that_is_not_a_regular_file_is_a_clear_error(tmp_path: Path,
 
 
 # ---------------------------------------------------------------------------------- train
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_a_second_train_resume_starts_nothing_and_loses_nothing(tmp_path: Path,
                                                                 arena_world: Path) -> None:
     config, buffer, logdir = (_config(tmp_path, arena_world, 1_000_000), tmp_path / "buffer",
@@ -249,6 +251,7 @@ def test_a_second_train_resume_starts_nothing_and_loses_nothing(tmp_path: Path,
             assert read_episode(path, spec).seq == seq
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_kill_9_of_train_mid_reset_leaves_no_actor_and_frees_the_buffer(
         tmp_path: Path, arena_world: Path) -> None:
     config = _config(tmp_path, arena_world, 1_000_000, **ENDLESS_RESET)
@@ -275,6 +278,7 @@ def test_kill_9_of_train_mid_reset_leaves_no_actor_and_frees_the_buffer(
         pass
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_sigterm_stops_train_within_seconds_with_a_hung_actor(tmp_path: Path,
                                                               arena_world: Path) -> None:
     config, buffer, logdir = (_config(tmp_path, arena_world, 1_000_000), tmp_path / "buffer",

@@ -405,6 +405,7 @@ def _report(outcomes: list[Outcome]) -> str:
     return "\n".join(lines)
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 @pytest.mark.timeout(1800)
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_chaos_schedule_loses_nothing_and_nothing_hangs(tmp_path: Path, arena_world: Path,

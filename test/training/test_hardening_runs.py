@@ -37,6 +37,7 @@ def _train(*args: str, timeout: float) -> tuple[int, str]:
     return proc.returncode, out.decode()
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 @pytest.mark.timeout(600)
 def test_resume_of_a_finished_run_to_more_steps_finishes(tmp_path: Path,
                                                          arena_world: Path) -> None:
@@ -72,6 +73,7 @@ def test_a_missing_world_fails_before_any_process_starts(tmp_path: Path) -> None
     assert not (tmp_path / "logs").exists()  # no learner, no actor was started
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 @pytest.mark.timeout(600)
 def test_the_supervisor_gives_up_after_identical_actor_crashes(tmp_path: Path,
                                                               arena_world: Path) -> None:

@@ -45,6 +45,7 @@ def _train(tmp_path: Path, name: str, world: Path, seed: int) -> tuple[dict, dic
             progress)
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_lockstep_runs_with_one_seed_are_identical(tmp_path: Path, arena_world: Path) -> None:
     weights, curves, progress = _train(tmp_path, "first", arena_world, seed=3)
     again_weights, again_curves, again_progress = _train(tmp_path, "again", arena_world, seed=3)
@@ -89,6 +90,7 @@ def _wait_for_line(proc: subprocess.Popen[bytes], text: str, timeout_s: float) -
         seen += os.read(proc.stdout.fileno(), 4096)
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_an_actor_collects_its_share_then_waits_even_across_kill_9(
         tmp_path: Path, arena_world: Path) -> None:
     config = run_config_dict(arena_world, actors={"lockstep": True, "max_pending": 100})
@@ -123,6 +125,7 @@ def test_an_actor_collects_its_share_then_waits_even_across_kill_9(
     assert episodes[-1].policy_version == 2
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_a_lockstep_run_resumes_after_kill_9_of_learner_and_actors(tmp_path: Path,
                                                               arena_world: Path) -> None:
     data = run_config_dict(arena_world, training={

@@ -7,6 +7,7 @@ import os
 import signal
 from pathlib import Path
 
+import pytest
 import yaml
 from conftest import cli, run_config_dict, wait_for
 
@@ -41,6 +42,7 @@ def _setup(tmp_path: Path, world: Path, max_steps: int) -> tuple[Path, Path, Pat
     return config, tmp_path / "buffer", tmp_path / "logs"
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_a_killed_actor_is_restarted_and_reported(tmp_path: Path, arena_world: Path) -> None:
     config, buffer, logdir = _setup(tmp_path, arena_world, 3000)
     train = cli("train", "--config", str(config), "--actors", "2", "--buffer", str(buffer),
@@ -57,6 +59,7 @@ def test_a_killed_actor_is_restarted_and_reported(tmp_path: Path, arena_world: P
     assert _processes_using(str(buffer)) == {}
 
 
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 def test_ctrl_c_stops_everything_with_a_checkpoint_then_resume(tmp_path: Path,
                                                                arena_world: Path) -> None:
     config, buffer, logdir = _setup(tmp_path, arena_world, 1_000_000)
