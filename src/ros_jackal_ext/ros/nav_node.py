@@ -88,6 +88,24 @@ ACTION = "/move_base"
 """The action namespace: move_base's, which clients (the BARN Challenge's run.py) expect."""
 
 
+def _sleep_to_boundary(period: float) -> None:
+    """Until the clock reaches a multiple of ``period``, so the control timer ticks on them.
+
+    A paced sim node (docs/deploy.md) holds its clock at those multiples until the period's
+    command has arrived. A timer started between two of them computes from a state up to a
+    period old and sends its command late: in a paced BARN run that once cost a collision.
+    Without a clock yet (sim time 0) a timer started now ticks on the multiples anyway.
+    """
+    now = rospy.get_time()
+    if now <= 0.0:
+        return
+    target = math.ceil(now / period - 1e-9) * period
+    try:
+        rospy.sleep(target - now)
+    except rospy.ROSInterruptException:  # shut down while waiting: the node is ending anyway
+        return
+
+
 @dataclass(frozen=True)
 class NavNodeConfig:
     """The nav node's private parameters."""
@@ -156,6 +174,7 @@ class NavNode:
         self._set_status("idle")
         period = self.stack.driver.time_step if self.stack is not None else LEGACY_TIME_STEP
         self.rate = config.rate or 1.0 / period
+        _sleep_to_boundary(1.0 / self.rate)
         self._timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self._on_tick)
 
     # -- callbacks: they only hand their message to the timer ---------------------------------
