@@ -160,7 +160,8 @@ def read_params() -> SimNodeConfig:
     """The node's ``~params`` as a validated :class:`SimNodeConfig` (unknown keys are errors)."""
     raw = rospy.get_param("~", {})
     raw.pop("world_path", None)  # written by the node itself
-    raw.pop("scenario", None)  # the ROS backend's per-episode draws, read at each teleport
+    if raw.pop("scenario", None) is not None:  # an earlier node's episode, left on the master:
+        rospy.delete_param("~scenario")  # its imperfections would reach this node's teleports
     if "world_name" in raw:  # jackal_gazebo's argument name
         raw.setdefault("world", raw.pop("world_name"))
     where = f"{rospy.get_name()} ~params"
