@@ -4,6 +4,10 @@ import pytest
 
 from ros_jackal_ext.evaluation import commands
 
+ONE_PATH = ("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
+            "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+"""A path file of one short race-world task: the commands' tests drive it."""
+
 
 def run(argv):
     parser = argparse.ArgumentParser()
@@ -32,8 +36,7 @@ def test_score_command_rejects_bad_reached():
 
 def test_evaluate_analyze_compare_commands(tmp_path, tiny_policy, capsys):
     paths = tmp_path / "paths.yaml"
-    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
-                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    paths.write_text(ONE_PATH)
     assert run(["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--preset",
                 "movebase", "--record-bags", str(tmp_path / "bags"), "--out",
                 str(tmp_path / "live")]) == 0
@@ -53,8 +56,7 @@ def test_evaluate_steps_at_the_policy_files_period(tmp_path, random_policy):
 
     actor = random_policy(seed=1, hidden=16, time_step=0.1)
     paths = tmp_path / "paths.yaml"
-    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
-                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    paths.write_text(ONE_PATH)
     assert run(["evaluate", "--model", str(actor), "--paths", str(paths), "--preset", "movebase",
                 "--record-bags", str(tmp_path / "bags"), "--out", str(tmp_path / "out")]) == 0
     times = read_bag(tmp_path / "bags" / "a-run0.bag").times
@@ -73,8 +75,7 @@ def test_evaluate_refuses_to_overwrite_bags(tmp_path, tiny_policy):
     from ros_jackal_ext.errors import ConfigError
 
     paths = tmp_path / "paths.yaml"
-    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
-                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    paths.write_text(ONE_PATH)
     (tmp_path / "bags").mkdir()
     (tmp_path / "bags" / "a-run0.bag").write_bytes(b"")
     with pytest.raises(ConfigError, match=r"a-run0.bag: --record-bags: refusing to overwrite"):
@@ -86,8 +87,7 @@ def test_evaluate_refuses_a_used_out_and_force_replaces_only_a_result(tmp_path, 
     from ros_jackal_ext.errors import ConfigError
 
     paths = tmp_path / "paths.yaml"
-    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
-                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    paths.write_text(ONE_PATH)
     out = tmp_path / "live"
     argv = ["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--out", str(out)]
     assert run(argv) == 0
@@ -116,8 +116,7 @@ def test_analyze_scores_bags_under_their_recorded_preset_and_compare_refuses_mix
     from ros_jackal_ext.errors import ConfigError
 
     paths = tmp_path / "paths.yaml"
-    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
-                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    paths.write_text(ONE_PATH)
     assert run(["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--preset",
                 "movebase", "--record-bags", str(tmp_path / "bags"), "--out",
                 str(tmp_path / "live")]) == 0
@@ -189,8 +188,7 @@ def test_evaluate_shows_train_s_progress_bar_on_a_terminal(tmp_path, tiny_policy
     import sys
 
     paths = tmp_path / "paths.yaml"
-    paths.write_text("world: race\npaths:\n  - {name: a, start: [2.0, -8.5, 0.0], "
-                     "goal: [8.5, -8.5], optimal_distance: 6.5}\n")
+    paths.write_text(ONE_PATH)
     monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
     assert run(["evaluate", "--model", str(tiny_policy), "--paths", str(paths), "--runs", "2",
                 "--out", str(tmp_path / "out")]) == 0
