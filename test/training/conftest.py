@@ -88,3 +88,16 @@ def wait_for(condition: Callable[[], bool], timeout_s: float, what: str) -> None
         if time.monotonic() > deadline:
             pytest.fail(f"timed out after {timeout_s} s waiting for {what}")
         time.sleep(0.05)
+
+
+def read_progress(logdir: Path) -> dict[str, Any]:
+    """The learner's progress.json, or zero counters before its first write (or mid-rename)."""
+    import json
+
+    from ros_jackal_ext.training.learner import progress_path
+
+    try:
+        data: dict[str, Any] = json.loads(progress_path(logdir).read_text())
+    except (FileNotFoundError, ValueError):
+        return {"env_steps": 0, "updates": 0}
+    return data

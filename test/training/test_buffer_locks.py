@@ -18,13 +18,12 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import cli, run_config_dict, wait_for
+from conftest import cli, read_progress, run_config_dict, wait_for
 
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.training.buffer_dir import BufferDir
 from ros_jackal_ext.training.config import load_run_config
 from ros_jackal_ext.training.episode_file import EpisodeSpec, read_episode
-from ros_jackal_ext.training.learner import progress_path
 from ros_jackal_ext.training.locks import (
     actor_lock_path,
     adopt_owner,
@@ -92,13 +91,6 @@ def _pids(marker: str, role: str) -> list[int]:
                     and any(marker in a for a in args)):
                 found.append(int(entry.name))
     return found
-
-
-def _progress(logdir: Path) -> dict:
-    try:
-        return json.loads(progress_path(logdir).read_text())
-    except (FileNotFoundError, ValueError):
-        return {"env_steps": 0, "updates": 0}
 
 
 def _config(tmp_path: Path, world: Path, max_steps: int, **env_kwargs: object) -> Path:
@@ -221,7 +213,7 @@ def test_a_second_train_resume_starts_nothing_and_loses_nothing(tmp_path: Path,
                               tmp_path / "logs")
     first = _train(config, buffer, logdir)
     with _reaped(first):
-        wait_for(lambda: _progress(logdir)["env_steps"] > 0, 180, "the first train to collect")
+        wait_for(lambda: read_progress(logdir)["env_steps"] > 0, 180, "the first train to collect")
         actors = sorted(_pids(str(buffer), "actor"))
         assert len(actors) == 2
         second = _train(config, buffer, logdir, "--resume")
@@ -232,11 +224,11 @@ def test_a_second_train_resume_starts_nothing_and_loses_nothing(tmp_path: Path,
             f"{_pids(str(buffer), 'learner')[0]} of train pid {first.pid} (another "
             "train/learner is running); stop it or choose another --buffer")
         assert sorted(_pids(str(buffer), "actor")) == actors  # it started no actor
-        wait_for(lambda: _progress(logdir)["updates"] > 0, 180, "the first train to update")
+        wait_for(lambda: read_progress(logdir)["updates"] > 0, 180, "the first train to update")
         first.send_signal(signal.SIGINT)
         out, _ = first.communicate(timeout=120)
         assert first.returncode == 130, out.decode()[-2000:]
-    assert _progress(logdir)["phase"] == "stopped"
+    assert read_progress(logdir)["phase"] == "stopped"
     buffer_dir = BufferDir(buffer)
     assert not buffer_dir.quarantine_dir.exists() or not any(buffer_dir.quarantine_dir.iterdir())
     consumed = buffer_dir.read_ledger()
@@ -273,7 +265,7 @@ def test_kill_9_of_train_mid_reset_leaves_no_actor_and_frees_the_buffer(
             assert "orphan" not in (logdir / "logs" / f"actor_{k}.log").read_text()
         # the learner got SIGTERM: it checkpoints, keeping the buffer until it is done
         wait_for(lambda: not _pids(str(buffer), "learner"), 120, "the learner to stop")
-    assert _progress(logdir)["phase"] == "stopped"
+    assert read_progress(logdir)["phase"] == "stopped"
     with take_owner(buffer, "train"):
         pass
 
@@ -285,7 +277,7 @@ def test_sigterm_stops_train_within_seconds_with_a_hung_actor(tmp_path: Path,
                               tmp_path / "logs")
     train = _train(config, buffer, logdir)
     with _reaped(train):
-        wait_for(lambda: _progress(logdir)["updates"] > 0, 180, "the first updates")
+        wait_for(lambda: read_progress(logdir)["updates"] > 0, 180, "the first updates")
         hung = _pids(str(buffer), "actor")[0]
         os.kill(hung, signal.SIGSTOP)  # it can no longer react to SIGTERM
         started = time.monotonic()
@@ -296,7 +288,7 @@ def test_sigterm_stops_train_within_seconds_with_a_hung_actor(tmp_path: Path,
     assert took < 15, took  # actor grace 3 s, then SIGKILL; was 120 s
     assert not _pids(str(buffer), "actor")
     assert not _pids(str(buffer), "learner")
-    assert _progress(logdir)["phase"] == "stopped"  # the learner still checkpointed
+    assert read_progress(logdir)["phase"] == "stopped"  # the learner still checkpointed
 
 
 # ---------------------------------------------------------------------------------- orphans
