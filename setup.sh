@@ -3,7 +3,9 @@
 #   1. Debian's ROS 1 (Noetic line) packages and the system tools the tests use;
 #   2. .venv from /usr/bin/python3 --system-site-packages (so rospy is visible) with requirements.txt;
 #   3. a catkin workspace in catkin_ws/ whose src/ links to this repository and to the message
-#      packages of catkin_msgs/ the system lacks (gazebo_msgs, move_base_msgs), built with catkin_make.
+#      packages of catkin_msgs/ the system lacks (gazebo_msgs, move_base_msgs), built with catkin_make;
+#   4. the simulator's numba kernels compiled into numba's cache (sim/warmup.py), once, so that no
+#      later process (an actor, a sim node, a test) compiles them against a deadline.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$repo"
@@ -82,4 +84,5 @@ for msgs in "$repo"/catkin_msgs/*/; do
 done
 (cd catkin_ws && catkin_make -DPYTHON_EXECUTABLE="$repo/.venv/bin/python" -DCATKIN_ENABLE_TESTING=OFF \
    > build.log 2>&1) || { tail -40 catkin_ws/build.log; exit 1; }
+echo "[setup] $(.venv/bin/python -m ros_jackal_ext.sim.warmup)"
 echo "[setup] done. ROS users: source catkin_ws/devel/setup.bash"

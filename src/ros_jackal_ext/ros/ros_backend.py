@@ -345,35 +345,43 @@ class RosBackend:
     def _wait_state(self, mark: dict[str, int], target_ns: int | None, what: str) -> tuple[Any,
                                                                                          Any]:
         latest = self._latest
-
-        def fresh() -> bool:
-            new = {k: latest.arrivals[k] > mark[k] for k in mark}
-            if not (new["scan"] and new["odom"]):
-                return False
-            if self._has_count and not (new["collision"] and new["count"]):  # our sim node
-                return False
-            if self._needs_models and not new["models"]:
-                return False
-            if self._has_dynamic and not new["dynamic"]:
-                return False
-            if target_ns is None:
-                return True
-            low = target_ns - _STAMP_TOLERANCE_NS
-            return (conv.stamp_ns(latest.scan.header.stamp) >= low
-                    and conv.stamp_ns(latest.odom.header.stamp) >= low)
-        self._wait(fresh, f"expected {what} on /front/scan, /odometry/filtered and /collision",
-                   self.options.timeout_s)
+        self._wait(lambda: not self._missing(mark, target_ns),
+                   f"expected {what} on /front/scan, /odometry/filtered and /collision",
+                   self.options.timeout_s, lambda: self._missing(mark, target_ns))
         with latest.cv:
             return latest.scan, latest.odom
 
-    def _wait(self, predicate: Callable[[], bool], what: str, timeout: float) -> None:
-        """Wait on the subscribers' condition in short slices, so a dead launch fails fast."""
+    def _missing(self, mark: dict[str, int], target_ns: int | None) -> list[str]:
+        """What the state since ``mark`` still lacks (lock held): topics, or a late stamp."""
+        latest = self._latest
+        needed = ["scan", "odom"] + (["collision", "count"] if self._has_count else []) + (
+            ["models"] if self._needs_models else []) + (
+            ["dynamic"] if self._has_dynamic else [])
+        topics = {"scan": ros_names.SCAN, "odom": ros_names.ODOM,
+                  "collision": ros_names.COLLISION, "count": ros_names.COLLISION_COUNT,
+                  "models": ros_names.MODEL_STATES, "dynamic": ros_names.COLLISION_DYNAMIC}
+        missing = [topics[k] for k in needed if latest.arrivals[k] <= mark[k]]
+        if missing or target_ns is None:
+            return missing
+        low = target_ns - _STAMP_TOLERANCE_NS
+        return [f"{topics[k]} stamped {conv.stamp_ns(msg.header.stamp) * 1e-9:.3f} s"
+                for k, msg in (("scan", latest.scan), ("odom", latest.odom))
+                if conv.stamp_ns(msg.header.stamp) < low]
+
+    def _wait(self, predicate: Callable[[], bool], what: str, timeout: float,
+              lacking: Callable[[], list[str]] | None = None) -> None:
+        """Wait on the subscribers' condition in short slices, so a dead launch fails fast.
+
+        ``lacking`` names what had not come at the deadline, for the error message.
+        """
         end = time.monotonic() + timeout
         with self._latest.cv:
             while not predicate():
                 left = end - time.monotonic()
                 if left <= 0 or self._launch_died():
-                    msg = f"{what}, got nothing within {timeout:g} s"
+                    still = lacking() if lacking is not None else []
+                    got = f"still no {', '.join(still)}" if still else "got nothing"
+                    msg = f"{what}, {got} within {timeout:g} s"
                     raise self._error(msg)
                 self._latest.cv.wait(timeout=min(left, 0.1))
 

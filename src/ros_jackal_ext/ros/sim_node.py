@@ -109,6 +109,7 @@ from ros_jackal_ext.sim.imperfections import ImperfectSimulator
 from ros_jackal_ext.sim.randomization import Imperfections, parse_perturbation
 from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import load_world
+from ros_jackal_ext.sim.warmup import compile_kernels
 
 __all__ = ["SimNode", "SimNodeConfig", "main"]
 
@@ -474,7 +475,14 @@ def main(argv: list[str] | None = None) -> int:
     if not rospy.has_param("/use_sim_time"):
         rospy.set_param("/use_sim_time", True)
     try:
-        node = SimNode(read_params())
+        config = read_params()
+    except RosJackalExtError as err:
+        rospy.logfatal(str(err))
+        return 2
+    # Before the services exist: a client's first deadline must not pay for numba's compiling.
+    rospy.loginfo(f"{rospy.get_name()}: simulator kernels ready in {compile_kernels():.1f} s")
+    try:
+        node = SimNode(config)
     except RosJackalExtError as err:
         rospy.logfatal(str(err))
         return 2
