@@ -13,7 +13,9 @@
   <arg name="yaw" default="0"/>
   <arg name="domain_randomization" default=""
        doc="rehearse against a noisy robot: a preset (e.g. realistic) and/or KEY=VALUE pairs"/>
+  <arg name="plugins" default="" doc="DynaBARN: the folder of the plugins that move the world's cylinders"/>
   <include file="$(find ros_jackal_ext)/launch/sim.launch">
+    <arg name="plugins" value="$(arg plugins)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="rviz" value="false"/>
     <arg name="realtime" value="true"/>

@@ -6,7 +6,8 @@
        roslaunch ros_jackal_ext sim.launch real_time_factor:=10   (ten times faster than real time)
        roslaunch ros_jackal_ext sim.launch real_time_factor:=10 paced:=true
          (at most ten times, holding every lockstep_period for the controller's /cmd_vel)
-       roslaunch ros_jackal_ext sim.launch realtime:=false    (lock-step, for the env) -->
+       roslaunch ros_jackal_ext sim.launch realtime:=false    (lock-step, for the env)
+       roslaunch ros_jackal_ext sim.launch world:=DIR/world_0.world plugins:=DIR/plugins  (DynaBARN) -->
 <launch>
   <arg name="world" default="world_0" doc="a name in worlds/ (world_3, barn/world_0) or a .world path"/>
   <arg name="world_name" default="" doc="jackal_gazebo's name for the world path; overrides world"/>
@@ -25,6 +26,7 @@
   <arg name="domain_randomization" default=""
        doc="rehearsal imperfections: a preset (mild, realistic, harsh) and/or KEY=VALUE pairs as evaluate --perturb"/>
   <arg name="randomization_seed" default="0" doc="seed of the rehearsal imperfections"/>
+  <arg name="plugins" default="" doc="folder of the model plugins the world names (DynaBARN's easylibobs_k.so): their models move"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="ros_jackal_ext" type="sim_node" name="sim_node" output="screen" required="true">
@@ -39,6 +41,7 @@
     <param name="spawn_yaw" value="$(arg yaw)"/>
     <param name="domain_randomization" type="str" value="$(arg domain_randomization)"/>
     <param name="randomization_seed" value="$(arg randomization_seed)"/>
+    <param name="plugins" type="str" value="$(arg plugins)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find ros_jackal_ext)/launch/jackal.rviz"/>

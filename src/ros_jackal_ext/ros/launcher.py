@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import atexit
 import os
+import shlex
 import signal
 import socket
 import subprocess
@@ -34,17 +35,21 @@ class SimLaunch:
         lockstep_period: the node's ``~lockstep_period`` (s).
         port: the master's port (roslaunch starts a master there unless one runs); None picks a
             free one.
+        plugins: the node's ``~plugins`` folder ('' for none).
     """
 
-    def __init__(self, world: Path, lockstep_period: float, port: int | None = None) -> None:
+    def __init__(self, world: Path, lockstep_period: float, port: int | None = None,
+                 plugins: str = "") -> None:
         if port is None:
             with socket.socket() as sock:
                 sock.bind(("localhost", 0))
                 port = sock.getsockname()[1]
         self.uri = f"http://localhost:{port}"
         setup = package_root() / "catkin_ws/devel/setup.bash"
-        launch = (f"roslaunch -p {port} ros_jackal_ext sim.launch world:={world} "
+        launch = (f"roslaunch -p {port} ros_jackal_ext sim.launch world:={shlex.quote(str(world))} "
                   f"realtime:=false lockstep_period:={lockstep_period}")
+        if plugins:
+            launch += f" plugins:={shlex.quote(str(Path(plugins).resolve()))}"
         command = f"source {setup} && exec {launch}" if setup.is_file() else f"exec {launch}"
         env = {**os.environ, "ROS_MASTER_URI": self.uri,
                "PATH": f"/usr/bin:{os.environ.get('PATH', '')}"}

@@ -88,6 +88,9 @@ class RosOptions:
                             low=0.0, low_open=True)
     startup_timeout_s: float = spec(60.0, doc="longest wall wait for a launched node (s)",
                                     low=0.0, low_open=True)
+    plugins: str = spec("", doc="folder of the model plugins the worlds name (DynaBARN's "
+                        "easylibobs_<k>.so): the sim node's ~plugins, and where this backend "
+                        "reads the moving obstacles' shapes ('' for none)")
 
 
 class _Latest:
@@ -165,7 +168,7 @@ class RosBackend:
             # init_node): once bound, launch on that master's port, starting it if it is gone.
             bound = urlparse(rosgraph.get_master_uri()).port if rospy.core.is_initialized() \
                 else None
-            self._launch = SimLaunch(world, opts.lockstep_period, bound)
+            self._launch = SimLaunch(world, opts.lockstep_period, bound, opts.plugins)
             uri = self._launch.uri
         self._wait_for_master(uri)
         if rospy.core.is_initialized():
@@ -240,14 +243,18 @@ class RosBackend:
     def load_world(self, world: str) -> World:
         """Connect on first use; ask the sim node to load ``world`` if it runs another one."""
         path = resolve_world(world)
+        plugins = str(Path(self.options.plugins).resolve()) if self.options.plugins else ""
         if path not in self._worlds:
-            self._worlds[path] = load_world(path)
+            self._worlds[path] = load_world(path, plugins=plugins or None)
         if not self._connected:
             self._connect(path)
         node = self.options.node.rstrip("/")
         running = self._master(f"{node}/world_path", rospy.get_param, f"{node}/world_path", None)
-        if running is not None and Path(running) != path:
+        theirs = str(self._master(f"{node}/plugins", rospy.get_param, f"{node}/plugins", ""))
+        if running is not None and (Path(running) != path or (
+                str(Path(theirs).resolve()) if theirs else "") != plugins):
             self._master(f"{node}/world", rospy.set_param, f"{node}/world", str(path))
+            self._master(f"{node}/plugins", rospy.set_param, f"{node}/plugins", plugins)
             answer = self._call(rospy.ServiceProxy(f"{node}/load_world", Trigger), "load_world",
                                 timeout=max(self.options.timeout_s, self._startup_wait()))
             if not answer.success:

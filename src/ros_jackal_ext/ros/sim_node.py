@@ -41,6 +41,9 @@ Parameters (read once at start into :class:`SimNodeConfig`):
     ~domain_randomization (str, ""), ~randomization_seed (int, 0): rehearsal imperfections (a
     preset and/or KEY=VALUE pairs, as ``evaluate --perturb``) drawn at start, reset_world and
     load_world, for trying a policy against a noisy robot in real time.
+    ~plugins (str, ""): the folder of the model plugins a world names (DynaBARN's
+    ``easylibobs_<k>.so``, read without running them: sim/gazebo_plugins.py); the models they
+    animate move as the world's actors. Read again by ~load_world.
 Publishers:
     /front/scan (sensor_msgs/LaserScan), /odometry/filtered (nav_msgs/Odometry, odom ->
     base_link, twist in base_link), /tf (odom -> base_link, odom -> world), /tf_static
@@ -69,7 +72,8 @@ Imperfections (issue 16): a teleport by /gazebo/set_model_state applies the ``im
     /odometry/filtered and /tf the drifting odometry (get_model_state keeps the ground truth),
     commands pass the latency, lag and slip, and with jitter each lock-step period (and /clock)
     lasts the jittered time. Any other teleport restores the perfect robot.
-Moving obstacles (issue 15): the world file's ``<actor>``s move from the start, and a teleport
+Moving obstacles (issue 15): the world file's ``<actor>``s (and, with ~plugins, its
+    plugin-animated models) move from the start, and a teleport
     by /gazebo/set_model_state applies the ``dynamic_obstacles`` of the ``~scenario`` (their
     clocks restart at the teleport, as the env's reset). Each state also publishes
     /gazebo/model_states (gazebo_msgs/ModelStates: jackal and the present obstacles, world
@@ -149,6 +153,8 @@ class SimNodeConfig:
     """For a real-time rehearsal of a deployment (``bringup.launch domain_randomization:=
     realistic``). Lock-step episodes of the ROS backend take theirs from ``~scenario`` instead;
     in real time the step models count 0.02 s ticks (latency, jitter, scan_every)."""
+    plugins: str = spec("", doc="folder of the model plugins the world names (DynaBARN's "
+                        "easylibobs_<k>.so); their models move as actors ('' for none)")
     randomization_seed: int = spec(0, doc="seed of the rehearsal draws", low=0)
 
     @property
@@ -179,8 +185,8 @@ class SimNode:
     def __init__(self, config: SimNodeConfig) -> None:
         self.config = config
         self._cv = threading.Condition()
-        self._sims: dict[Path, ImperfectSimulator] = {}
-        self._sim = self._make_sim(config.world)
+        self._sims: dict[tuple[Path, str], ImperfectSimulator] = {}  # by (world, plugins)
+        self._sim = self._make_sim(config.world, config.plugins)
         self._clock_offset = 0.0  # world changes keep /clock monotonic
         self._paused = not config.realtime
         self._period_requested = False
@@ -228,13 +234,14 @@ class SimNode:
         """Simulated seconds on /clock."""
         return self._clock_offset + self._sim.time
 
-    def _make_sim(self, world: str) -> ImperfectSimulator:
+    def _make_sim(self, world: str, plugins: str) -> ImperfectSimulator:
         """The world's simulator, kept once built: an env cycling 16 worlds reloads none."""
         path = resolve_world(world)
-        sim = self._sims.get(path)
+        sim = self._sims.get((path, plugins))
         if sim is None:
             # Perfect until a teleport's scenario brings imperfections (sim/imperfections.py).
-            sim = self._sims[path] = ImperfectSimulator(load_world(path))
+            sim = self._sims[path, plugins] = ImperfectSimulator(
+                load_world(path, plugins=plugins or None))
         rospy.set_param("~world_path", str(path))
         return sim
 
@@ -457,10 +464,11 @@ class SimNode:
 
     def _on_load_world(self, _req: object) -> TriggerResponse:
         world = str(rospy.get_param("~world", self.config.world))
+        plugins = str(rospy.get_param("~plugins", self.config.plugins))
         try:
             with self._cv:
                 offset = self.now
-                self._sim = self._make_sim(world)
+                self._sim = self._make_sim(world, plugins)
                 self._clock_offset = offset - self._sim.time
                 self._publish_world()
                 self._teleport(self.config.spawn, self._rehearsal_draw(), restart_odometry=True)
