@@ -33,5 +33,5 @@ evaluation:
   collisions: 0.1  # contact events per task
   preset: "thesis"  # score preset
   planner: "none"  # evaluate --planner
-description: "td3_extended_fast.yaml seed 3, the median of seeds 1-3 by held-out success (80/100 on heldout_worlds.yaml; seeds 82, 75, 80)"
+description: "td3_extended_fast.yaml seed 3, the median of seeds 1-3 by success on heldout_worlds.yaml (its figures: the seed table in docs/evaluation.md, which scripts/make_results generates on the CPU it names)"
 cast_max_action_error: 0.0  # normalised action units, vs fp32
