@@ -24,7 +24,7 @@ __all__ = ["build_parser", "main"]
 
 # module path -> registers one or more subcommands
 COMMAND_MODULES: tuple[str, ...] = (
-    "ros_jackal_ext.sim.world_cli",
+    "ros_jackal_ext.sim.commands",
     "ros_jackal_ext.evaluation.commands",  # score, evaluate, compare, analyze, model, paths
     "ros_jackal_ext.evaluation.barn",  # the BARN Challenge protocol
     "ros_jackal_ext.evaluation.path_sets",  # the dynamic test sets (issue 15)

@@ -1,9 +1,8 @@
-"""``ros_jackal_ext world {info,render,generate,list}``: inspect, draw and regenerate worlds.
+"""CLI subcommands of the sim area: ``world {info,render,generate,list}``.
 
-WORLD is a name from worlds/ (``world_3``, ``barn/world_7``, ``race``) or a path to a .world file.
-``--plugins DIR`` reads the model plugins a world names (DynaBARN's ``easylibobs_<k>.so``, whose
-models move); ``--time T`` shows the moving obstacles where the simulator has them T seconds
-after the start.
+Registered from cli.py's COMMAND_MODULES. Each handler imports the module it drives inside
+itself, so that ``--help`` and light commands such as ``world list`` start without loading numba,
+shapely or matplotlib.
 """
 
 from __future__ import annotations
@@ -16,14 +15,26 @@ from pathlib import Path
 from typing import Any
 
 from ros_jackal_ext.errors import WorldError
+from ros_jackal_ext.paths import resolve_world, world_names
+from ros_jackal_ext.sim.geometry import Pose2D, World
 
-__all__ = ["add_parser", "moving_at", "world_info"]
+__all__ = ["add_parser"]
+
+WORLD_DESCRIPTION = """\
+``ros_jackal_ext world {info,render,generate,list}``: inspect, draw and regenerate worlds.
+
+WORLD is a name from worlds/ (``world_3``, ``barn/world_7``, ``race``) or a path to a .world file.
+``--plugins DIR`` reads the model plugins a world names (DynaBARN's ``easylibobs_<k>.so``, whose
+models move); ``--time T`` shows the moving obstacles where the simulator has them T seconds
+after the start.
+"""
+"""``world --help``'s description."""
 
 
 def add_parser(subparsers: Any) -> None:
     """Register ``world`` and its sub-subcommands on the top-level CLI."""
     parser = subparsers.add_parser("world", help="inspect, draw and regenerate worlds",
-                                   description=(__doc__ or "").replace("``", "'"))
+                                   description=WORLD_DESCRIPTION.replace("``", "'"))
     sub = parser.add_subparsers(dest="world_command", required=True, metavar="ACTION")
     info = sub.add_parser("info", help="print obstacle counts, bounds, free area and the moving "
                                        "obstacles' positions as JSON")
@@ -59,81 +70,27 @@ def _moving_options(parser: argparse.ArgumentParser) -> None:
                         help="sim time (s) at which to show the moving obstacles (default 0)")
 
 
-def _load(world: str, plugins: Path | None = None) -> Any:
-    from ros_jackal_ext.paths import resolve_world
+def _load(world: str, plugins: Path | None = None) -> World:
+    """A world by name or path, with the plugins that move its models."""
     from ros_jackal_ext.sim.sdf import load_world
 
     return load_world(resolve_world(world), plugins=plugins)
 
 
-def moving_at(world: Any, time: float) -> list[Any]:
-    """The world's moving obstacles (``ObstacleState``) ``time`` seconds after the start.
-
-    The simulator itself moves them there (one step of ``time`` with the robot parked far
-    outside the world, so no obstacle is held back by the spawn rule).
-
-    Raises:
-        WorldError: a negative or non-finite time.
-    """
-    if not (math.isfinite(time) and time >= 0.0):
-        msg = f"expected a finite time >= 0 s, got {time!r}"
-        raise WorldError(msg, where="world", field="--time")
-    if not world.actors:
-        return []
-    from ros_jackal_ext.sim.geometry import Pose2D
-    from ros_jackal_ext.sim.simulator import Simulator
-
-    sim = Simulator(world)
-    b = world.bounds
-    sim.set_pose(Pose2D(b.x_max + 1000.0, b.y_max + 1000.0, 0.0))
-    if time > 0.0:
-        sim.step(0.0, 0.0, time)
-    return sim.dynamic_states()
-
-
-def world_info(world: Any, time: float = 0.0) -> dict[str, Any]:
-    """Counts, bounds, free area, and the moving obstacles' positions at sim time ``time``.
-
-    Counts are by type and static flag; the free area is a shapely union; the moving obstacles
-    are ``World.actors``, placed by :func:`moving_at`. Circles become 1024-gons, so the area
-    is exact up to a relative 1e-5 per cylinder.
-    """
-    from shapely.geometry import Point, Polygon, box
-    from shapely.ops import unary_union
-
-    b = world.bounds
-    shapes = [Polygon(s.corners()) for s in world.boxes]
-    shapes += [Point(c.x, c.y).buffer(c.radius, quad_segs=256) for c in world.cylinders
-               if c.radius > 0]
-    region = box(b.x_min, b.y_min, b.x_max, b.y_max)
-    free = region.difference(unary_union(shapes)).area if shapes else region.area
-    every = world.shapes
-    return {
-        "name": world.name,
-        "obstacles": world.num_obstacles,
-        "counts": {
-            "box": len(world.boxes),
-            "cylinder": len(world.cylinders),
-            "static": sum(1 for s in every if s.static),
-            "dynamic": sum(1 for s in every if not s.static),
-        },
-        "bounds": {"x_min": b.x_min, "y_min": b.y_min, "x_max": b.x_max, "y_max": b.y_max},
-        "free_area": free,
-        "source": str(world.source) if world.source is not None else None,
-        "time": time,
-        "moving": [{"name": s.name, "shape": s.shape, "radius": s.radius, "x": s.x, "y": s.y,
-                    "present": s.present} for s in moving_at(world, time)],
-    }
-
-
 def _info(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.sim.world_info import world_info
+
     print(json.dumps(world_info(_load(args.world, args.plugins), args.time), indent=2))
     return 0
 
 
 def _render(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.sim.geometry import Pose2D
+    import numpy as np
+
+    from ros_jackal_ext.sim.dynamic import keyframe_position
     from ros_jackal_ext.sim.render import ScanView, render_sheet, render_world
+    from ros_jackal_ext.sim.simulator import Simulator
+    from ros_jackal_ext.sim.world_info import moving_at
 
     if len(args.world) > 1:
         if args.pose or args.scan:
@@ -150,8 +107,6 @@ def _render(args: argparse.Namespace) -> int:
         if pose is None:
             msg = "expected --pose X Y YAW with --scan, got no pose"
             raise WorldError(msg, where="world render", field="--scan")
-        from ros_jackal_ext.sim.simulator import Simulator
-
         sim = Simulator(world, seed=args.seed)
         sim.set_pose(pose)
         scan = ScanView.from_lidar(sim.scan(), sim.lidar)
@@ -161,10 +116,6 @@ def _render(args: argparse.Namespace) -> int:
         title += f"  t = {args.time:g} s"
     # The world's moving obstacles at --time with their velocity, their trajectories dotted
     # (a waypoint tour's points; a keyframe animation sampled over one length, sim/dynamic.py).
-    import numpy as np
-
-    from ros_jackal_ext.sim.dynamic import keyframe_position
-
     actors = moving_at(world, args.time)
     tracks = {a.name: np.array([keyframe_position(a, t) for t in
                                 np.linspace(0.0, a.length, 400, endpoint=False)])
@@ -184,8 +135,6 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _list(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.paths import world_names
-
     names = world_names()
     if args.names:
         for name in names:
