@@ -35,7 +35,7 @@ def moving_at(world: World, time: float) -> list[ObstacleState]:
     if not world.actors:
         return []
     sim = Simulator(world)
-    b = world.bounds
+    b = world.bounds or world.obstacle_bounds()  # never None after __post_init__
     sim.set_pose(Pose2D(b.x_max + 1000.0, b.y_max + 1000.0, 0.0))
     if time > 0.0:
         sim.step(0.0, 0.0, time)
@@ -49,7 +49,7 @@ def world_info(world: World, time: float = 0.0) -> dict[str, Any]:
     are ``World.actors``, placed by :func:`moving_at`. Circles become 1024-gons, so the area
     is exact up to a relative 1e-5 per cylinder.
     """
-    b = world.bounds
+    b = world.bounds or world.obstacle_bounds()  # never None after __post_init__
     shapes = [Polygon(s.corners()) for s in world.boxes]
     shapes += [Point(c.x, c.y).buffer(c.radius, quad_segs=256) for c in world.cylinders
                if c.radius > 0]
