@@ -26,9 +26,6 @@ __all__ = ["build_parser", "main"]
 COMMAND_MODULES: tuple[str, ...] = (
     "ros_jackal_ext.sim.commands",
     "ros_jackal_ext.evaluation.commands",  # score, evaluate, compare, analyze, model, paths
-    "ros_jackal_ext.evaluation.barn",  # the BARN Challenge protocol
-    "ros_jackal_ext.evaluation.path_sets",  # the dynamic test sets (issue 15)
-    "ros_jackal_ext.evaluation.robustness",  # sim-to-real imperfection sweep (issue 16)
     "ros_jackal_ext.training.commands",
     "ros_jackal_ext.training.difficulty",
 )

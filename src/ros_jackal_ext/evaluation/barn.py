@@ -40,7 +40,6 @@ the plugins by content; the figures draw the walls (``OUT/worlds/world_<i>.world
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import hashlib
 import json
@@ -55,7 +54,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, MODEL_HELP
+from ros_jackal_ext.evaluation.cli_help import SUITES
 
 if TYPE_CHECKING:
     from ros_jackal_ext.envs.backends import Transition
@@ -64,7 +63,7 @@ if TYPE_CHECKING:
 
 __all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "DYNABARN_GOAL", "DYNABARN_LENGTH_M",
            "DYNABARN_START", "JOURNAL", "ROW_PRESET", "SUITES", "SUMMARY_KEYS", "BarnOutcome",
-           "BarnSettings", "BarnWorld", "ProtocolClock", "add_parser", "barn_columns",
+           "BarnSettings", "BarnWorld", "ProtocolClock", "barn_columns",
            "barn_markdown", "barn_outcome", "barn_score", "barn_summary", "grid_to_metres",
            "load_barn_worlds", "optimal_length", "parse_ids", "plugins_sha256", "reference_path",
            "report_line", "run_barn", "start_pose", "suite_plugins"]
@@ -79,8 +78,6 @@ DYNABARN_GOAL = (-9.0, 0.0)
 """run.py's GOAL_POSITION (-20, 0), relative to the start."""
 DYNABARN_LENGTH_M = 20.0
 """The straight line from start to goal (run.py's own -31 m is a sign error: module docstring)."""
-SUITES = ("static", "dynabarn")
-"""``--suite``: BARN's 300 static worlds, or DynaBARN's 60 with moving cylinders."""
 CLOCK_START_M = 0.1
 SUCCESS_RADIUS_M = 1.0
 TIME_LIMIT_S = 100.0
@@ -883,50 +880,3 @@ def _walls_copy(world: BarnWorld, out: Path) -> BarnWorld:
     walls.parent.mkdir(exist_ok=True)
     save_world(replace(load_world(world.world, plugins=world.plugins), actors=()), walls)
     return replace(world, world=walls.resolve())
-
-
-# -- the command ----------------------------------------------------------------------------------
-
-def add_parser(subparsers: Any) -> None:
-    """Register ``barn``."""
-    p = subparsers.add_parser(
-        "barn", help="the BARN Challenge protocol on its worlds (run.py / report_test.py)")
-    p.add_argument("--model", required=True, help=MODEL_HELP)
-    p.add_argument("--worlds", type=Path, required=True,
-                   help="folder with world_<i>.world and path_files/path_<i>.npy (dynabarn: "
-                        "world_<i>.world)")
-    p.add_argument("--suite", default="static", choices=SUITES,
-                   help="static (default): BARN's worlds 0-299 | dynabarn: DynaBARN's moving "
-                        "cylinders (run.py's worlds 300-359 as 0-59; needs --plugins)")
-    p.add_argument("--plugins", type=Path, default=None, metavar="DIR",
-                   help="dynabarn: folder of the easylibobs_<k>.so plugins the worlds name")
-    p.add_argument("--ids", default=None,
-                   help="e.g. 0-49,60,70-79 (inclusive ranges; default: every world there)")
-    p.add_argument("--runs", type=int, default=1,
-                   help="runs per world (default 1; > 1 jitters the start by 0.05 m/rad)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the jitter and the env")
-    p.add_argument("--planner", default="none",
-                   help="none (default) | global: the mapless planner feeds a local goal (as "
-                        "evaluate) | recovery: DWA on that goal takes over a stuck robot")
-    p.add_argument("--lookahead", type=float, default=None, metavar="M",
-                   help="with a planner: local goal distance along the plan (default 1 m)")
-    p.add_argument("--record-bags", type=Path, default=None, help="write one ROS 1 bag per run")
-    p.add_argument("--resume", action="store_true",
-                   help="continue an interrupted sweep in --out (same settings)")
-    p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
-    p.add_argument("--label", default="", help="name of this result set in compare")
-    p.add_argument("--out", type=Path, required=True, help="result directory")
-    p.set_defaults(func=_barn)
-
-
-def _barn(args: argparse.Namespace) -> int:
-    summary = run_barn(BarnSettings(args.model, args.worlds, args.out, args.ids, args.runs,
-                                    args.seed, args.planner, args.record_bags, args.resume,
-                                    args.backend, args.label, args.lookahead, args.suite,
-                                    args.plugins))
-    print(report_line(summary))
-    low, high = summary["success_ci95"]
-    print(f"success 95 % CI {low:.3f}-{high:.3f} over {summary['runs']} runs -> {args.out}/"
-          "summary.json, results.csv, results.md, world_<i>.png")
-    return 0
-

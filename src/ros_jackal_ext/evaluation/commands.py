@@ -1,21 +1,29 @@
-"""CLI subcommands of the evaluation area: score, evaluate, compare, analyze, model, paths.
+"""CLI subcommands of the evaluation area.
 
-``model {card,check,list}`` handles the shipped models, ``paths sample`` draws test paths.
-Registered from cli.py's COMMAND_MODULES. Heavy imports (torch, matplotlib, rosbags) happen inside
-each command so ``--help`` stays fast.
+``score``, ``evaluate``, ``compare``, ``analyze``; ``model {card,check,list}`` handles the shipped
+models, ``paths {sample,list}`` the test-path files; ``barn`` runs the BARN Challenge protocol
+(barn.py), ``dynamic-sets`` writes the dynamic test sets (path_sets.py) and ``robustness`` sweeps
+the sim-to-real imperfections (robustness.py). Registered from cli.py's COMMAND_MODULES.
+
+Only light modules are imported at the top; each handler imports the domain module it drives
+inside itself, so that ``--help`` and light commands such as ``score`` start without loading
+torch, numba, scipy or matplotlib.
 """
 
 from __future__ import annotations
 
 import argparse
 import shlex
+import sys
 import textwrap
 from pathlib import Path
 from typing import Any
 
+from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, FORCE_HELP, MODEL_HELP
+from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, FORCE_HELP, MODEL_HELP, SUITES
 from ros_jackal_ext.evaluation.result_dir import claim_result_dir
+from ros_jackal_ext.paths import package_root, path_set_names
 
 __all__ = ["add_parser"]
 
@@ -77,6 +85,9 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--success-radius", type=float, default=0.5, help="arrival distance (m)")
     p.set_defaults(func=_analyze)
     _add_model_and_paths_parsers(subparsers)
+    _add_barn_parser(subparsers)
+    _add_dynamic_sets_parser(subparsers)
+    _add_robustness_parser(subparsers)
 
 
 def _yes_no(value: str, field: str) -> bool:
@@ -217,7 +228,6 @@ def _check(args: argparse.Namespace) -> int:
         summarize,
     )
     from ros_jackal_ext.evaluation.model_card import shipped_cards as cards
-    from ros_jackal_ext.paths import package_root
 
     files = [card_path(n) for n in args.names] if args.names else cards()
     if not files:
@@ -252,13 +262,18 @@ def _list(args: argparse.Namespace) -> int:
 
 
 def _list_paths(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.evaluation.path_sets import list_path_sets
+    """``paths list``: one line per shipped set: name, number of paths, description."""
+    from ros_jackal_ext.evaluation.path_sets import load_paths
 
-    return list_path_sets(args)
+    names = path_set_names()
+    width = max(map(len, names), default=0)
+    for name in names:
+        loaded = load_paths(name)
+        print(f"{name:<{width}}  {len(loaded.paths):4d} paths  {loaded.description}")
+    return 0
 
 
 def _sample(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.atomic import atomic_write_text
     from ros_jackal_ext.evaluation.path_sets import PathSet, SampleSpec, format_paths, sample_paths
 
     if args.output.suffix not in (".yaml", ".yml"):
@@ -291,4 +306,131 @@ def _sample(args: argparse.Namespace) -> int:
                         *textwrap.wrap(text, 96)])
     atomic_write_text(args.output, format_paths(paths, header))
     print(f"{len(paths.paths)} tasks -> {args.output}")
+    return 0
+
+
+# --- barn, dynamic-sets, robustness ------------------------------------------------------------
+
+def _add_barn_parser(subparsers: Any) -> None:
+    """Register ``barn``."""
+    p = subparsers.add_parser(
+        "barn", help="the BARN Challenge protocol on its worlds (run.py / report_test.py)")
+    p.add_argument("--model", required=True, help=MODEL_HELP)
+    p.add_argument("--worlds", type=Path, required=True,
+                   help="folder with world_<i>.world and path_files/path_<i>.npy (dynabarn: "
+                        "world_<i>.world)")
+    p.add_argument("--suite", default="static", choices=SUITES,
+                   help="static (default): BARN's worlds 0-299 | dynabarn: DynaBARN's moving "
+                        "cylinders (run.py's worlds 300-359 as 0-59; needs --plugins)")
+    p.add_argument("--plugins", type=Path, default=None, metavar="DIR",
+                   help="dynabarn: folder of the easylibobs_<k>.so plugins the worlds name")
+    p.add_argument("--ids", default=None,
+                   help="e.g. 0-49,60,70-79 (inclusive ranges; default: every world there)")
+    p.add_argument("--runs", type=int, default=1,
+                   help="runs per world (default 1; > 1 jitters the start by 0.05 m/rad)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the jitter and the env")
+    p.add_argument("--planner", default="none",
+                   help="none (default) | global: the mapless planner feeds a local goal (as "
+                        "evaluate) | recovery: DWA on that goal takes over a stuck robot")
+    p.add_argument("--lookahead", type=float, default=None, metavar="M",
+                   help="with a planner: local goal distance along the plan (default 1 m)")
+    p.add_argument("--record-bags", type=Path, default=None, help="write one ROS 1 bag per run")
+    p.add_argument("--resume", action="store_true",
+                   help="continue an interrupted sweep in --out (same settings)")
+    p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
+    p.add_argument("--label", default="", help="name of this result set in compare")
+    p.add_argument("--out", type=Path, required=True, help="result directory")
+    p.set_defaults(func=_barn)
+
+
+def _barn(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.evaluation.barn import BarnSettings, report_line, run_barn
+
+    summary = run_barn(BarnSettings(args.model, args.worlds, args.out, args.ids, args.runs,
+                                    args.seed, args.planner, args.record_bags, args.resume,
+                                    args.backend, args.label, args.lookahead, args.suite,
+                                    args.plugins))
+    print(report_line(summary))
+    low, high = summary["success_ci95"]
+    print(f"success 95 % CI {low:.3f}-{high:.3f} over {summary['runs']} runs -> {args.out}/"
+          "summary.json, results.csv, results.md, world_<i>.png")
+    return 0
+
+
+def _add_dynamic_sets_parser(subparsers: Any) -> None:
+    """Register ``dynamic-sets``."""
+    p = subparsers.add_parser("dynamic-sets", help="write (or --check) the dynamic test sets: "
+                              "worlds/dynamic/corridor.world and configs/paths/dynamic_*.yaml")
+    p.add_argument("--root", type=Path, default=None,
+                   help="repository root to write under (default: this package's)")
+    p.add_argument("--check", action="store_true",
+                   help="compare the files with the generator instead of writing them")
+    p.add_argument("--figure", type=Path, default=None, metavar="PNG",
+                   help="also draw the first task of each set with its obstacles' tracks "
+                        "(docs/images/dynamic_tracks.png)")
+    p.set_defaults(func=_dynamic_sets)
+
+
+def _dynamic_sets(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.evaluation.path_sets import dynamic_set_files, plot_tracks
+
+    root = args.root if args.root is not None else package_root()
+    stale = []
+    for rel, text in dynamic_set_files().items():
+        path = root / rel
+        if args.check:
+            if not path.is_file() or path.read_text(encoding="utf-8") != text:
+                stale.append(str(rel))
+            continue
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(path, text)
+        print(f"wrote {path}")
+    if stale:
+        msg = f"expected the generator's files, got stale ones: {', '.join(stale)}"
+        raise ConfigError(msg, where="dynamic-sets --check", field="files")
+    if args.figure is not None:
+        plot_tracks(args.figure)
+        print(f"wrote {args.figure}")
+    return 0
+
+
+def _add_robustness_parser(subparsers: Any) -> None:
+    """Register ``robustness``."""
+    p = subparsers.add_parser(
+        "robustness", help="sweep each sim-to-real imperfection: success and score vs level")
+    p.add_argument("--model", action="append", required=True,
+                   help=MODEL_HELP + "; repeat for several models")
+    p.add_argument("--paths", type=Path, required=True,
+                   help="path file, e.g. configs/paths/heldout_worlds.yaml")
+    p.add_argument("--levels", nargs="+", default=[], metavar="KEY[=V1,V2,...]",
+                   help="parameters to sweep, optionally with their levels (default: every "
+                   "parameter at its default levels)")
+    p.add_argument("--quick", action="store_true",
+                   help="each parameter at its perfect and largest level only")
+    p.add_argument("--presets", nargs="*", default=["mild", "realistic", "harsh"],
+                   help="presets to run besides the sweep (default: mild realistic harsh; "
+                   "none given: no presets)")
+    p.add_argument("--runs", type=int, default=1, help="runs per path and cell (default 1)")
+    p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")
+    p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
+    p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
+    p.add_argument("--out", type=Path, required=True, help="output directory (new or empty)")
+    p.add_argument("--force", action="store_true", help=FORCE_HELP)
+    p.set_defaults(func=_robustness)
+
+
+def _robustness(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.evaluation.robustness import (
+        RobustnessSettings,
+        parse_levels,
+        robustness,
+    )
+
+    claim_result_dir(args.out, force=args.force, command="robustness")
+    settings = RobustnessSettings(
+        tuple(args.model), args.paths, args.out, parse_levels(args.levels, args.quick),
+        tuple(args.presets), args.runs, args.seed, args.preset, args.backend,
+        progress=lambda line: print(line, file=sys.stderr, flush=True))
+    table = robustness(settings)
+    print(f"{len(table)} cells -> {args.out}/robustness.csv, robustness.md, robustness.png")
     return 0

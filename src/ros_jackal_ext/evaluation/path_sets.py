@@ -53,7 +53,6 @@ distribution of ``configs/td3_dynamic.yaml`` covers these parameters without bei
 
 from __future__ import annotations
 
-import argparse
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -68,8 +67,6 @@ from ros_jackal_ext.envs.dynamic_obstacles import DynamicObstaclesSpec, parse_dy
 from ros_jackal_ext.errors import ConfigError, TaskSamplingError
 from ros_jackal_ext.paths import (
     configs_dir,
-    package_root,
-    path_set_names,
     resolve_path_set,
     resolve_world,
 )
@@ -82,7 +79,7 @@ from ros_jackal_ext.sim.optimal import (
 )
 
 __all__ = ["CORRIDOR_SEED", "CORRIDOR_SPEC", "HELDOUT_DYNAMIC_SEED", "HELDOUT_SPEC", "PathSet",
-           "SampleSpec", "TestPath", "add_parser", "corridor_paths", "corridor_world",
+           "SampleSpec", "TestPath", "corridor_paths", "corridor_world",
            "dynamic_set_files", "format_paths", "heldout_dynamic_paths", "load_paths",
            "optimal_paths", "plot_tracks", "sample_paths"]
 
@@ -415,50 +412,3 @@ def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
     fig.tight_layout()
     atomic_savefig(fig, out, bbox_inches="tight")
     plt.close(fig)
-
-
-def add_parser(subparsers: Any) -> None:
-    """Register ``dynamic-sets``."""
-    p = subparsers.add_parser("dynamic-sets", help="write (or --check) the dynamic test sets: "
-                              "worlds/dynamic/corridor.world and configs/paths/dynamic_*.yaml")
-    p.add_argument("--root", type=Path, default=None,
-                   help="repository root to write under (default: this package's)")
-    p.add_argument("--check", action="store_true",
-                   help="compare the files with the generator instead of writing them")
-    p.add_argument("--figure", type=Path, default=None, metavar="PNG",
-                   help="also draw the first task of each set with its obstacles' tracks "
-                        "(docs/images/dynamic_tracks.png)")
-    p.set_defaults(func=_run)
-
-
-def list_path_sets(args: argparse.Namespace) -> int:
-    """``paths list``: one line per shipped set: name, number of paths, description."""
-    names = path_set_names()
-    width = max(map(len, names), default=0)
-    for name in names:
-        loaded = load_paths(name)
-        print(f"{name:<{width}}  {len(loaded.paths):4d} paths  {loaded.description}")
-    return 0
-
-
-def _run(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.atomic import atomic_write_text
-
-    root = args.root if args.root is not None else package_root()
-    stale = []
-    for rel, text in dynamic_set_files().items():
-        path = root / rel
-        if args.check:
-            if not path.is_file() or path.read_text(encoding="utf-8") != text:
-                stale.append(str(rel))
-            continue
-        path.parent.mkdir(parents=True, exist_ok=True)
-        atomic_write_text(path, text)
-        print(f"wrote {path}")
-    if stale:
-        msg = f"expected the generator's files, got stale ones: {', '.join(stale)}"
-        raise ConfigError(msg, where="dynamic-sets --check", field="files")
-    if args.figure is not None:
-        plot_tracks(args.figure)
-        print(f"wrote {args.figure}")
-    return 0

@@ -27,9 +27,7 @@ Output in ``--out``:
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -40,9 +38,7 @@ import numpy as np
 
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, FORCE_HELP, MODEL_HELP
 from ros_jackal_ext.evaluation.path_sets import load_paths
-from ros_jackal_ext.evaluation.result_dir import claim_result_dir
 from ros_jackal_ext.evaluation.results import Row, result_row, write_csv, write_result_dir
 from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval
@@ -56,7 +52,7 @@ from ros_jackal_ext.sim.randomization import (
     parse_randomization,
 )
 
-__all__ = ["COLUMNS", "DEFAULT_LEVELS", "RobustnessSettings", "add_parser", "robustness"]
+__all__ = ["COLUMNS", "DEFAULT_LEVELS", "RobustnessSettings", "parse_levels", "robustness"]
 
 COLUMNS = ("model", "parameter", "level", "runs", "success", "ci_lo", "ci_hi", "score_mean")
 
@@ -453,41 +449,3 @@ def _unit_of(parameter: str) -> str:
         return "domain-randomization preset"
     doc = parameter_doc(parameter)
     return doc.replace("(rad", "(ticks in deg; rad") if "(rad" in doc else doc
-
-
-# -- CLI ---------------------------------------------------------------------------------------
-
-def add_parser(subparsers: Any) -> None:
-    """Register ``robustness``."""
-    p = subparsers.add_parser(
-        "robustness", help="sweep each sim-to-real imperfection: success and score vs level")
-    p.add_argument("--model", action="append", required=True,
-                   help=MODEL_HELP + "; repeat for several models")
-    p.add_argument("--paths", type=Path, required=True,
-                   help="path file, e.g. configs/paths/heldout_worlds.yaml")
-    p.add_argument("--levels", nargs="+", default=[], metavar="KEY[=V1,V2,...]",
-                   help="parameters to sweep, optionally with their levels (default: every "
-                   "parameter at its default levels)")
-    p.add_argument("--quick", action="store_true",
-                   help="each parameter at its perfect and largest level only")
-    p.add_argument("--presets", nargs="*", default=["mild", "realistic", "harsh"],
-                   help="presets to run besides the sweep (default: mild realistic harsh; "
-                   "none given: no presets)")
-    p.add_argument("--runs", type=int, default=1, help="runs per path and cell (default 1)")
-    p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")
-    p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
-    p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
-    p.add_argument("--out", type=Path, required=True, help="output directory (new or empty)")
-    p.add_argument("--force", action="store_true", help=FORCE_HELP)
-    p.set_defaults(func=_robustness)
-
-
-def _robustness(args: argparse.Namespace) -> int:
-    claim_result_dir(args.out, force=args.force, command="robustness")
-    settings = RobustnessSettings(
-        tuple(args.model), args.paths, args.out, parse_levels(args.levels, args.quick),
-        tuple(args.presets), args.runs, args.seed, args.preset, args.backend,
-        progress=lambda line: print(line, file=sys.stderr, flush=True))
-    table = robustness(settings)
-    print(f"{len(table)} cells -> {args.out}/robustness.csv, robustness.md, robustness.png")
-    return 0
