@@ -1,9 +1,11 @@
 """``ros_jackal_ext <command>``: one entry point for every user-facing tool.
 
-Each subcommand lives beside the code it drives and registers itself through an
+Each area's subcommands live in its commands module (``sim/commands.py``,
+``evaluation/commands.py``, ``training/commands.py``), which registers them through an
 ``add_parser(subparsers)`` function that sets ``func`` (a callable taking the parsed args and
-returning an exit code). Modules are imported only when listed here, and heavy imports (torch,
-numba, rospy) happen inside ``func``, so ``--help`` stays fast.
+returning an exit code). Only these modules are imported to build the parser: they import light
+modules at their top, and each handler imports the domain module it drives (torch, numba,
+matplotlib and rospy come with those), so ``--help`` stays fast.
 
 Like a Unix tool, a command whose output pipe closes (``ros_jackal_ext world list | head``)
 exits quietly with 141 (128 + SIGPIPE, what a shell reports for ``cat`` there), not with a
@@ -22,12 +24,12 @@ from ros_jackal_ext.errors import RosJackalExtError
 
 __all__ = ["build_parser", "main"]
 
-# module path -> registers one or more subcommands
+# module path -> registers its area's subcommands, in the order --help lists them
 COMMAND_MODULES: tuple[str, ...] = (
-    "ros_jackal_ext.sim.commands",
-    "ros_jackal_ext.evaluation.commands",  # score, evaluate, compare, analyze, model, paths
-    "ros_jackal_ext.training.commands",
-    "ros_jackal_ext.training.difficulty",
+    "ros_jackal_ext.sim.commands",  # world
+    # score, evaluate, compare, analyze, model, paths, barn, dynamic-sets, robustness
+    "ros_jackal_ext.evaluation.commands",
+    "ros_jackal_ext.training.commands",  # train, learner, actor, plot-curves, difficulty
 )
 EXIT_BROKEN_PIPE = 141
 """128 + SIGPIPE: the status a shell reports for a tool whose reader went away."""

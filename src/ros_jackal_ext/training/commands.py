@@ -1,9 +1,18 @@
-"""CLI: ``train`` (learner + actors, supervised), ``learner``, ``actor`` and ``plot-curves``."""
+"""CLI subcommands of the training area.
+
+``train`` (learner + actors, supervised), ``learner``, ``actor``, ``plot-curves`` and
+``difficulty``. Registered from cli.py's COMMAND_MODULES.
+
+Only light modules are imported at the top; each handler imports the domain module it drives
+inside itself, so that ``--help`` starts without loading torch, numba or matplotlib and each
+command loads only what it drives.
+"""
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import json
 import logging
 import signal
 import sys
@@ -11,6 +20,9 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
+
+from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.paths import resolve_world
 
 if TYPE_CHECKING:
     from ros_jackal_ext.training.config import RunConfig
@@ -59,6 +71,7 @@ def add_parser(subparsers: Any) -> None:
     curves.add_argument("--threshold", type=float, default=0.9,
                         help="success level to mark and report (default 0.9)")
     curves.set_defaults(func=_plot_curves)
+    _add_difficulty_parser(subparsers)
 
 
 def _add_learner_options(parser: argparse.ArgumentParser) -> None:
@@ -173,7 +186,6 @@ def _supervise(args: argparse.Namespace, config: RunConfig, buffer: Path, logdir
     """``train`` once it owns ``buffer``: start and watch the learner (sharing the lock)."""
     from tqdm import tqdm
 
-    from ros_jackal_ext.errors import ConfigError
     from ros_jackal_ext.training.buffer_dir import BufferDir
     from ros_jackal_ext.training.supervisor import Supervisor
 
@@ -243,8 +255,6 @@ def _announce(progress: dict[str, Any], write: Callable[[str], None]) -> None:
 
 def _print_thresholds(logdir: Path) -> None:
     """The last lines of ``train``: when the success window first crossed each level."""
-    import json
-
     from ros_jackal_ext.training.learner import progress_path
 
     try:
@@ -269,4 +279,61 @@ def _plot_curves(args: argparse.Namespace) -> int:
         for row in rows:
             print(f"| {row['config']} | {row['success']} | {row['steps']} | {row['min']} |")
     print(f"wrote {out}")
+    return 0
+
+
+def _add_difficulty_parser(subparsers: Any) -> None:
+    """Register ``difficulty``."""
+    p = subparsers.add_parser("difficulty", help="detour of each world's randomized tasks, "
+                                                 "optionally against training success")
+    p.add_argument("worlds", nargs="*", help="worlds (default: the --config's env.worlds)")
+    p.add_argument("--config", type=Path, default=None,
+                   help="run config whose env.kwargs define the task (default: env defaults)")
+    p.add_argument("--tasks", type=int, default=200, help="tasks sampled per world (default 200)")
+    p.add_argument("--seed", type=int, default=0, help="sampling seed (default 0)")
+    p.add_argument("--logdir", type=Path, default=None,
+                   help="training log: add each world's success (mean of its last 5 logs)")
+    p.add_argument("-o", "--output", type=Path, default=None,
+                   help="PNG of success against detour (needs --logdir)")
+    p.set_defaults(func=_difficulty)
+
+
+def _difficulty(args: argparse.Namespace) -> int:
+    from ros_jackal_ext.envs.env_config import env_config
+    from ros_jackal_ext.sim.sdf import load_world
+    from ros_jackal_ext.training.config import load_run_config
+    from ros_jackal_ext.training.curves import load_scalars
+    from ros_jackal_ext.training.difficulty import plot_difficulty, world_difficulty
+    from ros_jackal_ext.training.tensorboard import world_tag
+
+    if args.tasks < 1:
+        msg = f"expected an integer >= 1, got {args.tasks}"
+        raise ConfigError(msg, where="difficulty", field="--tasks")
+    if args.output is not None and args.logdir is None:
+        msg = "expected --logdir with --output (the figure plots training success)"
+        raise ConfigError(msg, where="difficulty", field="--output")
+    run = load_run_config(args.config) if args.config else None
+    worlds = list(args.worlds) or (list(run.env.worlds) if run else [])
+    if not worlds:
+        msg = "expected WORLD arguments or a --config with env.worlds, got neither"
+        raise ConfigError(msg, where="difficulty", field="worlds")
+    kwargs = {k: v for k, v in (run.env.kwargs if run else {}).items() if k.startswith("task_")}
+    config = env_config(kwargs, where=str(args.config or "difficulty"))
+    tags = {name: f"{world_tag(name)}/Success" for name in worlds}
+    logged = load_scalars(args.logdir, list(tags.values())) if args.logdir else {}
+    rows, success = [], {}
+    print(f"{'world':<16}{'detour mean':>12}{'detour p90':>12}{'blocked':>9}{'clutter':>9}"
+          + (f"{'success':>9}" if args.logdir else ""))
+    for name in worlds:
+        world = load_world(resolve_world(name))
+        row = world_difficulty(world, config, args.tasks, args.seed)
+        rows.append(row)
+        line = (f"{row.world:<16}{row.detour_mean:>12.3f}{row.detour_p90:>12.3f}"
+                f"{row.blocked:>9.2f}{row.clutter:>9.3f}")
+        if args.logdir:
+            success[row.world] = float(logged[tags[name]][1][-5:].mean())
+            line += f"{success[row.world]:>9.2f}"
+        print(line)
+    if args.output is not None:
+        print(f"-> {plot_difficulty(rows, success, args.output)}")
     return 0

@@ -11,25 +11,22 @@ too. Reading per-world training success against both explains which worlds hold 
 It lives with training because its inputs do: a run config's worlds and task settings, and the
 run's TensorBoard log. It uses the simulator's visibility graph (``sim.optimal``, which
 evaluation's optimal distances come from too), so training imports nothing from evaluation.
-``ros_jackal_ext difficulty`` is registered here (:func:`add_parser`).
+``ros_jackal_ext difficulty`` (training/commands.py) prints and plots what it measures.
 """
 
 from __future__ import annotations
 
-import argparse
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.envs.env_config import EnvConfig
-from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.sim.geometry import World
 
-__all__ = ["WorldDifficulty", "add_parser", "plot_difficulty", "world_difficulty"]
+__all__ = ["WorldDifficulty", "plot_difficulty", "world_difficulty"]
 
 DETOUR_THRESHOLD = 1.05
 """A task counts as blocked when its shortest path is 5 % longer than the straight line (grazing a
@@ -115,60 +112,3 @@ def plot_difficulty(rows: Sequence[WorldDifficulty], success: Mapping[str, float
     atomic_savefig(fig, out, format="png", dpi=120)
     plt.close(fig)
     return out
-
-
-def add_parser(subparsers: Any) -> None:
-    """Register ``difficulty``."""
-    p = subparsers.add_parser("difficulty", help="detour of each world's randomized tasks, "
-                                                 "optionally against training success")
-    p.add_argument("worlds", nargs="*", help="worlds (default: the --config's env.worlds)")
-    p.add_argument("--config", type=Path, default=None,
-                   help="run config whose env.kwargs define the task (default: env defaults)")
-    p.add_argument("--tasks", type=int, default=200, help="tasks sampled per world (default 200)")
-    p.add_argument("--seed", type=int, default=0, help="sampling seed (default 0)")
-    p.add_argument("--logdir", type=Path, default=None,
-                   help="training log: add each world's success (mean of its last 5 logs)")
-    p.add_argument("-o", "--output", type=Path, default=None,
-                   help="PNG of success against detour (needs --logdir)")
-    p.set_defaults(func=_difficulty)
-
-
-def _difficulty(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.envs.env_config import env_config
-    from ros_jackal_ext.paths import resolve_world
-    from ros_jackal_ext.sim.sdf import load_world
-    from ros_jackal_ext.training.config import load_run_config
-    from ros_jackal_ext.training.curves import load_scalars
-    from ros_jackal_ext.training.tensorboard import world_tag
-
-    if args.tasks < 1:
-        msg = f"expected an integer >= 1, got {args.tasks}"
-        raise ConfigError(msg, where="difficulty", field="--tasks")
-    if args.output is not None and args.logdir is None:
-        msg = "expected --logdir with --output (the figure plots training success)"
-        raise ConfigError(msg, where="difficulty", field="--output")
-    run = load_run_config(args.config) if args.config else None
-    worlds = list(args.worlds) or (list(run.env.worlds) if run else [])
-    if not worlds:
-        msg = "expected WORLD arguments or a --config with env.worlds, got neither"
-        raise ConfigError(msg, where="difficulty", field="worlds")
-    kwargs = {k: v for k, v in (run.env.kwargs if run else {}).items() if k.startswith("task_")}
-    config = env_config(kwargs, where=str(args.config or "difficulty"))
-    tags = {name: f"{world_tag(name)}/Success" for name in worlds}
-    logged = load_scalars(args.logdir, list(tags.values())) if args.logdir else {}
-    rows, success = [], {}
-    print(f"{'world':<16}{'detour mean':>12}{'detour p90':>12}{'blocked':>9}{'clutter':>9}"
-          + (f"{'success':>9}" if args.logdir else ""))
-    for name in worlds:
-        world = load_world(resolve_world(name))
-        row = world_difficulty(world, config, args.tasks, args.seed)
-        rows.append(row)
-        line = (f"{row.world:<16}{row.detour_mean:>12.3f}{row.detour_p90:>12.3f}"
-                f"{row.blocked:>9.2f}{row.clutter:>9.3f}")
-        if args.logdir:
-            success[row.world] = float(logged[tags[name]][1][-5:].mean())
-            line += f"{success[row.world]:>9.2f}"
-        print(line)
-    if args.output is not None:
-        print(f"-> {plot_difficulty(rows, success, args.output)}")
-    return 0
