@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import io
 import json
 import math
 import os
@@ -49,17 +50,39 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
+from ros_jackal_ext.atomic import atomic_write_text
+from ros_jackal_ext.bags.recorder import BagRecorder
+from ros_jackal_ext.config import from_dict
+from ros_jackal_ext.envs.backends import SimBackend, Transition
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.cli_help import SUITES
-
-if TYPE_CHECKING:
-    from ros_jackal_ext.envs.backends import Transition
-    from ros_jackal_ext.evaluation.path_sets import TestPath
-    from ros_jackal_ext.evaluation.score import RunRecord
+from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths
+from ros_jackal_ext.evaluation.results import FIGURE_RUNS, write_result_dir
+from ros_jackal_ext.evaluation.runner import (
+    CLOCK_START_S,
+    bag_name,
+    driver_backend,
+    make_eval_env,
+    run_path,
+)
+from ros_jackal_ext.evaluation.score import (
+    BARN_CLIP_LATER,
+    RunRecord,
+    RunSamples,
+    ScoreConfig,
+    barn_metric,
+    measure,
+    preset,
+)
+from ros_jackal_ext.evaluation.statistics import wilson_interval
+from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
+from ros_jackal_ext.navigation.dwa import driver_sha256, load_driver
+from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
+from ros_jackal_ext.sim.sdf import load_world, save_world
 
 __all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "DYNABARN_GOAL", "DYNABARN_LENGTH_M",
            "DYNABARN_START", "JOURNAL", "ROW_PRESET", "SUITES", "SUMMARY_KEYS", "BarnOutcome",
@@ -188,10 +211,6 @@ def read_path_cells(path_file: Path, idx: int) -> np.ndarray:
         ConfigError: missing, not a regular file, too big, not a .npy array, or cells that are
             not finite real numbers within :data:`MAX_CELL`.
     """
-    import io
-
-    from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
-
     try:
         data = read_regular_bytes(path_file, limit=MAX_PATH_FILE_BYTES)
         cells: np.ndarray = np.asarray(np.load(io.BytesIO(data), allow_pickle=False))
@@ -258,8 +277,6 @@ def load_barn_worlds(directory: Path, ids: Sequence[int] | None,
 
 def _static_world(world: Path, idx: int) -> BarnWorld:
     """A BARN world with its reference path, both checked (a failing world is named here)."""
-    from ros_jackal_ext.sim.sdf import load_world
-
     path_file = world.parent / "path_files" / f"path_{idx}.npy"
     cells = read_path_cells(path_file, idx)
     load_world(world)  # a world that fails to load fails here, named, before any run
@@ -269,8 +286,6 @@ def _static_world(world: Path, idx: int) -> BarnWorld:
 
 def _dynabarn_world(world: Path, idx: int, plugins: Path) -> BarnWorld:
     """A DynaBARN world, loaded with its plugins (a missing one fails here, named)."""
-    from ros_jackal_ext.sim.sdf import load_world
-
     load_world(world, plugins=plugins)
     line = np.array([DYNABARN_START[:2], DYNABARN_GOAL], dtype=np.float64)
     return BarnWorld(idx, world.resolve(), None, line, DYNABARN_LENGTH_M, DYNABARN_START,
@@ -386,8 +401,6 @@ def barn_outcome(times: np.ndarray, poses: np.ndarray, collided: np.ndarray,
 
     ``length`` is the world's optimal length (m).
     """
-    from ros_jackal_ext.evaluation.score import BARN_CLIP_LATER, barn_metric
-
     clock = ProtocolClock(goal)
     status = None
     for t, (x, y, _), hit in zip(times, poses, collided, strict=True):
@@ -427,8 +440,6 @@ def barn_summary(rows: Sequence[dict[str, str]]) -> dict[str, Any]:
 
     Averaged from the 4-decimal columns, as report_test.py reads run.py's file.
     """
-    from ros_jackal_ext.evaluation.statistics import wilson_interval
-
     n = len(rows)
     wins = sum(r["success"] == "yes" for r in rows)
     low, high = wilson_interval(wins, n)
@@ -543,8 +554,6 @@ def _journal_header(settings: BarnSettings, worlds: Sequence[BarnWorld]) -> dict
     between two runs of a sweep would otherwise give a resumed sweep of two models. DynaBARN
     adds its suite and plugins (folder and :func:`plugins_sha256`); a static header is as it was.
     """
-    from ros_jackal_ext.navigation.dwa import driver_sha256
-
     plugins = worlds[0].plugins if worlds else None
     suite = {} if plugins is None else {
         "suite": settings.suite, "plugins": str(plugins),
@@ -622,8 +631,6 @@ def _read_journal(file: Path, warn: Callable[[str], None]
 
 
 def _write_lines(file: Path, entries: Sequence[dict[str, Any]]) -> None:
-    from ros_jackal_ext.atomic import atomic_write_text
-
     atomic_write_text(file, "".join(json.dumps(e) + "\n" for e in entries))
 
 
@@ -678,8 +685,6 @@ def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld],
 def _test_path(world: BarnWorld, start: tuple[float, float, float] | None = None,
                description: str = "") -> TestPath:
     """The runner's path: the world's start (or ``start``, a jittered one) and goal."""
-    from ros_jackal_ext.evaluation.path_sets import TestPath
-
     return TestPath(world.name, world.start if start is None else start, world.goal,
                     world.length, str(world.world), description)
 
@@ -699,8 +704,6 @@ def _entry(idx: int, run: int, start: tuple[float, float, float], record: RunRec
 
 def _record(world: BarnWorld, entry: dict[str, Any]) -> tuple[RunRecord, BarnOutcome]:
     """A journal entry back to the runner's record (measured again) and its outcome."""
-    from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure
-
     dynamic = entry.get("dynamic")
     samples = RunSamples(np.asarray(entry["times"], dtype=np.float64),
                          np.asarray(entry["poses"], dtype=np.float64).reshape(-1, 3),
@@ -719,15 +722,12 @@ ROW_PRESET = "movebase"
 """The preset of the usual score columns: its time limit is BARN's 100 s."""
 
 
-def barn_score() -> Any:
+def barn_score() -> ScoreConfig:
     """The runner's limits, which never end a run before the protocol does.
 
     A collision ends it (max_collisions 0, as BARN), the step cap lies past 100 s after a slow
     start, distance is unbounded. Only the runner sees this; rows are scored with ROW_PRESET.
     """
-    from ros_jackal_ext.config import from_dict
-    from ros_jackal_ext.evaluation.score import ScoreConfig, preset
-
     fields = asdict(preset(ROW_PRESET))
     fields["max_time_s"] = 2 * TIME_LIMIT_S + 1.0
     fields["max_collisions"] = 0
@@ -741,17 +741,6 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     Raises:
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
     """
-    from ros_jackal_ext.envs.backends import SimBackend
-    from ros_jackal_ext.evaluation.runner import (
-        CLOCK_START_S,
-        bag_name,
-        driver_backend,
-        make_eval_env,
-        run_path,
-    )
-    from ros_jackal_ext.navigation.dwa import load_driver
-    from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
-
     if settings.runs < 1:
         msg = f"expected an integer >= 1, got {settings.runs}"
         raise ConfigError(msg, where="barn", field="--runs")
@@ -785,8 +774,6 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
                 start = start_pose(settings.seed, w.idx, run, settings.runs, w.start)
                 recorder = None
                 if settings.record_bags is not None:
-                    from ros_jackal_ext.bags.recorder import BagRecorder
-
                     recorder = BagRecorder(bag_name(settings.record_bags, _test_path(w), run),
                                            meta={"preset": ROW_PRESET,
                                                  "model": str(settings.model),
@@ -815,12 +802,6 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
 def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
            done: dict[tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
     """Every run is in: the standard result directory, then summary.json (last, atomically)."""
-    from ros_jackal_ext.atomic import atomic_write_text
-    from ros_jackal_ext.evaluation.path_sets import PathSet, format_paths
-    from ros_jackal_ext.evaluation.results import FIGURE_RUNS, write_result_dir
-    from ros_jackal_ext.evaluation.score import preset
-    from ros_jackal_ext.navigation.stack import planner_mode
-
     planner, _ = planner_mode(settings.planner, settings.lookahead, "barn")
     out = Path(settings.out)
     suite = "BARN" if settings.suite == "static" else "DynaBARN"
@@ -874,8 +855,6 @@ def _walls_copy(world: BarnWorld, out: Path) -> BarnWorld:
     The writer (and ``compare``, from paths.yaml) loads each path's world without plugins, which
     a DynaBARN world refuses; its cylinders are drawn as the runs' tracks instead.
     """
-    from ros_jackal_ext.sim.sdf import load_world, save_world
-
     walls = out / "worlds" / world.world.name
     walls.parent.mkdir(exist_ok=True)
     save_world(replace(load_world(world.world, plugins=world.plugins), actors=()), walls)

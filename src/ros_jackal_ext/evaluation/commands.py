@@ -372,7 +372,8 @@ def _add_dynamic_sets_parser(subparsers: Any) -> None:
 
 
 def _dynamic_sets(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.evaluation.path_sets import dynamic_set_files, plot_tracks
+    from ros_jackal_ext.evaluation.path_sets import dynamic_set_files
+    from ros_jackal_ext.evaluation.plots import plot_tracks
 
     root = args.root if args.root is not None else package_root()
     stale = []

@@ -12,8 +12,13 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
 
+from tqdm import tqdm
+
+from ros_jackal_ext.atomic import atomic_write_text
+from ros_jackal_ext.bags.reader import BagRun, read_bag
+from ros_jackal_ext.bags.recorder import BagRecorder
+from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths, load_paths
 from ros_jackal_ext.evaluation.results import Row, write_result_dir
@@ -25,10 +30,12 @@ from ros_jackal_ext.evaluation.runner import (
     run_path,
 )
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure, preset
+from ros_jackal_ext.navigation.dwa import load_driver
 from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
-
-if TYPE_CHECKING:  # rosbags loads only when bags are read
-    from ros_jackal_ext.bags.reader import BagRun
+from ros_jackal_ext.paths import resolve_world
+from ros_jackal_ext.sim.optimal import VisibilityGraph
+from ros_jackal_ext.sim.randomization import parse_perturbation
+from ros_jackal_ext.sim.sdf import load_world
 
 __all__ = ["EvalSettings", "analyze_bags", "evaluate"]
 
@@ -61,12 +68,6 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     Raises:
         ConfigError: bad model, path file, preset or planner name (named).
     """
-    from tqdm import tqdm
-
-    from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.navigation.dwa import load_driver
-    from ros_jackal_ext.sim.randomization import parse_perturbation
-
     planner, recovery = planner_mode(settings.planner, settings.lookahead, "evaluate")
     score = preset(settings.preset)
     perturbation = parse_perturbation(settings.perturb, where="evaluate --perturb")
@@ -94,8 +95,6 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
             for run in range(settings.runs):
                 recorder = None
                 if settings.record_bags is not None:
-                    from ros_jackal_ext.bags.recorder import BagRecorder
-
                     recorder = BagRecorder(bag_name(settings.record_bags, path, run),
                                            meta={"preset": settings.preset,
                                                  "model": str(settings.model),
@@ -152,12 +151,6 @@ def analyze_bags(bags: Sequence[str | Path], out: str | Path, *, paths_file: str
         ConfigError: a bag not in ``paths_file``, neither ``paths_file`` nor ``world``, a bag
             that cannot be read, or bags recorded under different presets without --preset.
     """
-    from ros_jackal_ext.atomic import atomic_write_text
-    from ros_jackal_ext.bags.reader import read_bag
-    from ros_jackal_ext.paths import resolve_world
-    from ros_jackal_ext.sim.optimal import VisibilityGraph
-    from ros_jackal_ext.sim.sdf import load_world
-
     if paths_file is None and world is None:
         msg = "expected --paths FILE or --world NAME, got neither"
         raise ConfigError(msg, where="analyze", field="--paths")

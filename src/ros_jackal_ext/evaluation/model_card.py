@@ -52,13 +52,21 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import safetensors
+import safetensors.torch
+import torch
 
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text
 from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
+from ros_jackal_ext.envs.env_config import env_config
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
 from ros_jackal_ext.evaluation.machine import cpu_name
 from ros_jackal_ext.evaluation.statistics import wilson_interval
 from ros_jackal_ext.paths import MODEL_SUFFIX, is_model_name, models_dir, package_root
+from ros_jackal_ext.rl_algos.serialize import META_KEY, load_policy
+from ros_jackal_ext.training.checkpoints import latest_checkpoint
+from ros_jackal_ext.training.config import load_run_config
 
 __all__ = ["ACTION_TOLERANCE", "DTYPES", "EvaluationSummary", "ModelCard", "ShipSettings",
            "TrainingFacts", "card_path", "cast_policy_file", "check_card", "evaluate_model",
@@ -273,9 +281,6 @@ def training_facts(logdir: str | Path, config: str | Path, *, seed: int | None =
     Raises:
         ConfigError: a missing or malformed progress.json or checkpoint (named).
     """
-    from ros_jackal_ext.training.checkpoints import latest_checkpoint
-    from ros_jackal_ext.training.config import load_run_config
-
     root = Path(logdir)
     progress = _read_json(root / "progress.json")
     ckpt = latest_checkpoint(root)
@@ -400,9 +405,6 @@ def run_config_file(logdir: str | Path, config: str | Path) -> Path:
 
 def trained_time_step(logdir: Path, config: Path) -> float:
     """The env's seconds per action in the run's own config (:func:`run_config_file`)."""
-    from ros_jackal_ext.envs.env_config import env_config
-    from ros_jackal_ext.training.config import load_run_config
-
     file = run_config_file(logdir, config)
     return env_config(load_run_config(file).env.kwargs, where=f"{file} env.kwargs").time_step
 
@@ -416,12 +418,6 @@ def cast_policy_file(source: Path, target: Path, dtype: str, time_step: float) -
     Raises:
         ConfigError: the source file records another period than ``time_step``.
     """
-    import safetensors
-    import safetensors.torch
-    import torch
-
-    from ros_jackal_ext.rl_algos.serialize import META_KEY, load_policy
-
     load_policy(source)  # a file that is no actor file is an error naming it, before reading on
     torch_dtype = {"fp32": torch.float32, "fp16": torch.float16, "bf16": torch.bfloat16}[dtype]
     with safetensors.safe_open(str(source), framework="pt") as handle:
@@ -439,8 +435,6 @@ def cast_policy_file(source: Path, target: Path, dtype: str, time_step: float) -
 
 def max_action_error(reference: Path, stored: Path, seed: int = 0) -> float:
     """Largest normalised-action difference of two actor files on seeded random observations."""
-    from ros_jackal_ext.rl_algos.serialize import load_policy
-
     a, b = load_policy(reference), load_policy(stored)
     rng = np.random.default_rng(seed)
     obs = rng.uniform(-1.0, 1.0, size=(CHECK_OBSERVATIONS, a.sizes.stack_frame,
@@ -451,8 +445,6 @@ def max_action_error(reference: Path, stored: Path, seed: int = 0) -> float:
 def evaluate_model(model: Path, paths: Path, preset: str, planner: str,
                    out: Path | None = None) -> list[dict[str, str]]:
     """``evaluate`` one run per task; returns results.csv's rows (``out``: keep the directory)."""
-    from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
-
     with tempfile.TemporaryDirectory(prefix="model_card_") as tmp:
         target = out or Path(tmp)
         evaluate(EvalSettings(model, paths, target, planner=planner, preset=preset,

@@ -64,24 +64,22 @@ from shapely.geometry import Point
 
 from ros_jackal_ext.config import from_dict, load_yaml, spec
 from ros_jackal_ext.envs.dynamic_obstacles import DynamicObstaclesSpec, parse_dynamic_obstacles
+from ros_jackal_ext.envs.tasks import RandomTask
 from ros_jackal_ext.errors import ConfigError, TaskSamplingError
-from ros_jackal_ext.paths import (
-    configs_dir,
-    resolve_path_set,
-    resolve_world,
-)
-from ros_jackal_ext.sim.geometry import Bounds, Box, Pose2D, World
+from ros_jackal_ext.paths import configs_dir, resolve_path_set, resolve_world
+from ros_jackal_ext.sim.geometry import Bounds, Box, World
 from ros_jackal_ext.sim.optimal import (
     CIRCUMSCRIBED_RADIUS,
     OptimalPath,
     VisibilityGraph,
     grown_obstacles,
 )
+from ros_jackal_ext.sim.sdf import load_world, world_to_sdf
 
 __all__ = ["CORRIDOR_SEED", "CORRIDOR_SPEC", "HELDOUT_DYNAMIC_SEED", "HELDOUT_SPEC", "PathSet",
            "SampleSpec", "TestPath", "corridor_paths", "corridor_world",
            "dynamic_set_files", "format_paths", "heldout_dynamic_paths", "load_paths",
-           "optimal_paths", "plot_tracks", "sample_paths"]
+           "optimal_paths", "sample_paths"]
 
 @dataclass(frozen=True)
 class TestPath:
@@ -187,8 +185,6 @@ def _flow(value: dict[str, Any]) -> str:
 
 def optimal_paths(paths: PathSet) -> list[OptimalPath]:
     """Recompute every path's optimal path in its world (one visibility graph per world)."""
-    from ros_jackal_ext.sim.sdf import load_world
-
     graphs: dict[str, VisibilityGraph] = {}
     out = []
     for p in paths.paths:
@@ -237,10 +233,6 @@ def sample_paths(worlds: Sequence[str], spec: SampleSpec, *, name_prefix: str = 
         TaskSamplingError: a world admits no such task (the env sampler's message), or the robot
             disk cannot reach the goal of ``max_redraws`` pairs in a row.
     """
-    from ros_jackal_ext.envs.tasks import RandomTask
-    from ros_jackal_ext.paths import resolve_world
-    from ros_jackal_ext.sim.sdf import load_world
-
     if spec.count < 1:
         msg = f"expected an integer >= 1, got {spec.count}"
         raise ConfigError(msg, where="paths sample", field="--count")
@@ -351,8 +343,6 @@ Each task's moving obstacles are drawn from [seed, run seed] (evaluate --seed 0:
 
 def dynamic_set_files() -> dict[Path, str]:
     """Repository-relative path -> text of every file ``dynamic-sets`` writes."""
-    from ros_jackal_ext.sim.sdf import world_to_sdf
-
     return {
         Path("worlds/dynamic/corridor.world"): world_to_sdf(corridor_world()),
         Path("configs/paths/dynamic_corridor.yaml"): format_paths(corridor_paths(), _HEADER.format(
@@ -361,54 +351,3 @@ def dynamic_set_files() -> dict[Path, str]:
             heldout_dynamic_paths(), _HEADER.format(
                 what="The 100 held-out tasks of heldout_worlds.yaml, 8 moving cylinders each.")),
     }
-
-
-def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
-    """docs/images/dynamic_tracks.png: the first task of each set and its obstacles' tracks.
-
-    The robot stands at the start; each obstacle is drawn where it is after ``seconds`` (with its
-    velocity arrow) and its track since the reset dotted, as the first run ([seed, 0]) draws it.
-    """
-    import matplotlib.pyplot as plt
-
-    from ros_jackal_ext.atomic import atomic_savefig
-    from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
-    from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.paths import resolve_world
-    from ros_jackal_ext.sim.render import render_world
-    from ros_jackal_ext.sim.sdf import load_world
-    from ros_jackal_ext.sim.simulator import Simulator
-
-    tasks = [load_paths(configs_dir() / "paths" / f"{name}.yaml").paths[0]
-             for name in ("dynamic_corridor", "dynamic_heldout")]
-    fig, axes = plt.subplots(1, 2, figsize=(14, 5.2), dpi=110,
-                             gridspec_kw={"width_ratios": [2.1, 1.2]})
-    for ax, task in zip(axes, tasks, strict=True):
-        world = load_world(resolve_world(task.world))
-        start, goal = Pose2D(*task.start), Pose2D(*task.goal, 0.0)
-        spec = parse_dynamic_obstacles(task.dynamic_obstacles)
-        if spec is None or task.seed is None:
-            msg = "expected a seeded task with moving obstacles, got none"
-            raise ConfigError(msg, where=task.name, field="dynamic_obstacles")
-        obstacles = draw_obstacles(spec, world, start, goal, np.random.default_rng([task.seed, 0]),
-                                   keep_out=EnvConfig().task_clearance, horizon=seconds)
-        sim = Simulator(world)
-        sim.set_dynamic_obstacles(obstacles)
-        sim.set_pose(start)
-        tracks: dict[str, list[tuple[float, float]]] = {o.name: [] for o in obstacles}
-        for _ in range(round(seconds / 0.2)):
-            for state in sim.dynamic_states():
-                tracks[state.name].append((state.x, state.y))
-            sim.step(0.0, 0.0, 0.2)
-        render_world(world, pose=start, start=task.start[:2], goal=task.goal, ax=ax,
-                     dynamic=sim.dynamic_states(),
-                     tracks={k: np.array(v) for k, v in tracks.items()},
-                     title=f"{task.name}: {len(obstacles)} moving cylinders, {seconds:g} s")
-        ax.legend(loc="upper right", fontsize=7, framealpha=0.85)
-        ax.title.set_fontsize(10)
-    fig.suptitle("Dynamic test sets (issue 15): first task of each, robot standing at the start; "
-                 "obstacles where they are after the tracks (dotted), velocity arrows over 1 s",
-                 fontsize=10)
-    fig.tight_layout()
-    atomic_savefig(fig, out, bbox_inches="tight")
-    plt.close(fig)

@@ -2,7 +2,8 @@
 
 Each run is a :class:`RunTrace`. :func:`plot_path` draws one test path with all its runs (one PNG
 per path); :func:`plot_comparison` draws a grid with one panel per path and the runs of several
-result sets in different colours (``compare``). matplotlib's Agg backend, nothing shown.
+result sets in different colours (``compare``); :func:`plot_tracks` draws the dynamic test sets'
+obstacle tracks (``dynamic-sets --figure``). matplotlib's Agg backend, nothing shown.
 """
 
 from __future__ import annotations
@@ -21,11 +22,17 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from ros_jackal_ext.atomic import atomic_savefig
-from ros_jackal_ext.evaluation.path_sets import TestPath
-from ros_jackal_ext.sim.geometry import World
-from ros_jackal_ext.sim.render import draw_dynamic, draw_world
+from ros_jackal_ext.envs.dynamic_obstacles import draw_obstacles, parse_dynamic_obstacles
+from ros_jackal_ext.envs.env_config import EnvConfig
+from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.evaluation.path_sets import TestPath, load_paths
+from ros_jackal_ext.paths import configs_dir, resolve_world
+from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.render import draw_dynamic, draw_world, render_world
+from ros_jackal_ext.sim.sdf import load_world
+from ros_jackal_ext.sim.simulator import Simulator
 
-__all__ = ["RunTrace", "plot_comparison", "plot_path", "plot_path_set"]
+__all__ = ["RunTrace", "plot_comparison", "plot_path", "plot_path_set", "plot_tracks"]
 
 _COLORS = ("tab:red", "tab:blue", "tab:purple", "tab:orange", "tab:brown")
 
@@ -133,6 +140,47 @@ def plot_comparison(out: str | Path, worlds: Mapping[str, World], paths: Sequenc
     fig.legend(handles, names, loc="lower center", ncol=min(len(names), 6), fontsize=8)
     fig.tight_layout(rect=(0, 0.04, 1, 1))
     _save(fig, out)
+
+
+def plot_tracks(out: str | Path, seconds: float = 20.0) -> None:
+    """docs/images/dynamic_tracks.png: the first task of each set and its obstacles' tracks.
+
+    The robot stands at the start; each obstacle is drawn where it is after ``seconds`` (with its
+    velocity arrow) and its track since the reset dotted, as the first run ([seed, 0]) draws it.
+    """
+    tasks = [load_paths(configs_dir() / "paths" / f"{name}.yaml").paths[0]
+             for name in ("dynamic_corridor", "dynamic_heldout")]
+    fig, axes = plt.subplots(1, 2, figsize=(14, 5.2), dpi=110,
+                             gridspec_kw={"width_ratios": [2.1, 1.2]})
+    for ax, task in zip(axes, tasks, strict=True):
+        world = load_world(resolve_world(task.world))
+        start, goal = Pose2D(*task.start), Pose2D(*task.goal, 0.0)
+        spec = parse_dynamic_obstacles(task.dynamic_obstacles)
+        if spec is None or task.seed is None:
+            msg = "expected a seeded task with moving obstacles, got none"
+            raise ConfigError(msg, where=task.name, field="dynamic_obstacles")
+        obstacles = draw_obstacles(spec, world, start, goal, np.random.default_rng([task.seed, 0]),
+                                   keep_out=EnvConfig().task_clearance, horizon=seconds)
+        sim = Simulator(world)
+        sim.set_dynamic_obstacles(obstacles)
+        sim.set_pose(start)
+        tracks: dict[str, list[tuple[float, float]]] = {o.name: [] for o in obstacles}
+        for _ in range(round(seconds / 0.2)):
+            for state in sim.dynamic_states():
+                tracks[state.name].append((state.x, state.y))
+            sim.step(0.0, 0.0, 0.2)
+        render_world(world, pose=start, start=task.start[:2], goal=task.goal, ax=ax,
+                     dynamic=sim.dynamic_states(),
+                     tracks={k: np.array(v) for k, v in tracks.items()},
+                     title=f"{task.name}: {len(obstacles)} moving cylinders, {seconds:g} s")
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.85)
+        ax.title.set_fontsize(10)
+    fig.suptitle("Dynamic test sets (issue 15): first task of each, robot standing at the start; "
+                 "obstacles where they are after the tracks (dotted), velocity arrows over 1 s",
+                 fontsize=10)
+    fig.tight_layout()
+    atomic_savefig(fig, out, bbox_inches="tight")
+    plt.close(fig)
 
 
 def _include(ax: Axes, points: np.ndarray, margin: float = 1.0) -> None:

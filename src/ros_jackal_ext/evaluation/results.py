@@ -53,6 +53,7 @@ from ros_jackal_ext.evaluation.score import (
 from ros_jackal_ext.evaluation.statistics import paired_tests_markdown, success_with_ci
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.geometry import World
+from ros_jackal_ext.sim.sdf import load_world
 
 __all__ = ["COLUMNS", "DYNAMIC_COLUMNS", "ResultDir", "Row", "collision_split", "compare",
            "compare_markdown", "read_csv", "read_result_dir", "result_row", "results_markdown",
@@ -230,8 +231,6 @@ class ResultDir:
 
 def worlds_of(paths: PathSet) -> dict[str, World]:
     """Every world the path set uses, loaded once."""
-    from ros_jackal_ext.sim.sdf import load_world
-
     return {w: load_world(resolve_world(w)) for w in dict.fromkeys(p.world for p in paths.paths)}
 
 

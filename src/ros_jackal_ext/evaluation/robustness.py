@@ -34,14 +34,22 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import matplotlib
+
+matplotlib.use("Agg")  # the backend before pyplot is imported
+import matplotlib.pyplot as plt
 import numpy as np
 
-from ros_jackal_ext.atomic import atomic_write_text
+from ros_jackal_ext.atomic import atomic_savefig, atomic_write_text
+from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import load_paths
 from ros_jackal_ext.evaluation.results import Row, result_row, write_csv, write_result_dir
+from ros_jackal_ext.evaluation.runner import driver_backend, make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval
+from ros_jackal_ext.navigation.dwa import load_driver
+from ros_jackal_ext.navigation.stack import NavigationStack
 from ros_jackal_ext.sim.randomization import (
     PRESETS,
     DomainRandomization,
@@ -111,11 +119,6 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
         ConfigError: an unknown parameter, preset or level (named), no model, a bad path file
             or model.
     """
-    from ros_jackal_ext.envs.env_config import EnvConfig
-    from ros_jackal_ext.evaluation.runner import driver_backend, make_eval_env, run_path
-    from ros_jackal_ext.navigation.dwa import load_driver
-    from ros_jackal_ext.navigation.stack import NavigationStack
-
     if not settings.models:
         msg = "expected at least one --model, got none"
         raise ConfigError(msg, where="robustness", field="--model")
@@ -392,13 +395,6 @@ def _versus(table: Sequence[dict[str, str]], models: Sequence[str]) -> list[str]
 
 
 def _plot(path: Path, table: Sequence[dict[str, str]], models: Sequence[str]) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from ros_jackal_ext.atomic import atomic_savefig
-
     parameters = _parameters(table)
     cols = min(4, max(1, len(parameters)))
     rows_n = math.ceil(len(parameters) / cols)
