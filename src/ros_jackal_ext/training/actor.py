@@ -23,9 +23,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import gymnasium
 import numpy as np
+import torch
 
+import ros_jackal_ext.envs.registration as registration
+from ros_jackal_ext.envs.wrappers import StackFrame
 from ros_jackal_ext.errors import BufferError
+from ros_jackal_ext.rl_algos import nets, serialize
+from ros_jackal_ext.rl_algos.actions import explore, scale_action
 from ros_jackal_ext.training.buffer_dir import BufferDir, retry_when_disk_full
 from ros_jackal_ext.training.config import RunConfig, run_config_from_dict
 from ros_jackal_ext.training.episode_file import CollectedEpisode, write_episode
@@ -58,15 +64,9 @@ def episode_seed(seed: int, actor_id: int, episode: int) -> int:
 
 def make_env(config: RunConfig) -> Any:
     """gymnasium.make with the run config's id and kwargs, stacked if td3.stack_frame > 1."""
-    import gymnasium
-
-    import ros_jackal_ext.envs.registration as registration
-
     registration.register_envs()
     env = gymnasium.make(config.env.env_id, **config.env.kwargs)
     if config.td3.stack_frame > 1:
-        from ros_jackal_ext.envs.wrappers import StackFrame
-
         env = StackFrame(env, config.td3.stack_frame)
     return env
 
@@ -103,10 +103,6 @@ def run_actor(root: str | Path, actor_id: int, *, max_episodes: int | None = Non
 def _collect(buffer: BufferDir, actor_id: int, max_episodes: int | None,
              should_stop: Callable[[], bool]) -> ActorReport:
     """:func:`run_actor`'s loop, run while this process holds the actor's lock."""
-    import torch
-
-    from ros_jackal_ext.rl_algos import nets, serialize
-
     def finished() -> bool:  # told to stop, or the learner has finished the run
         return should_stop() or buffer.stop_requested()
     config, run_id = _wait_for_run(buffer, should_stop)
@@ -268,8 +264,6 @@ def _rollout(env: Any, policy: Any, world: str, noise: float, actor_id: int, seq
              run_id: str, version: int, seed: int, should_stop: Callable[[], bool]
              ) -> CollectedEpisode | None:
     """One episode with pi(s) + N(0, noise) in [-1, 1]; None if stopped midway."""
-    from ros_jackal_ext.rl_algos.actions import explore, scale_action
-
     rng = np.random.default_rng(seed)
     obs, _ = env.reset(seed=seed, options={"world": world})
     observations = [np.asarray(obs, dtype=np.float32)]

@@ -32,7 +32,7 @@ import safetensors.torch
 import torch
 
 from ros_jackal_ext.atomic import TMP_PREFIX, fsync_path, is_temporary
-from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.errors import BufferError, ConfigError
 from ros_jackal_ext.files import read_regular_bytes
 from ros_jackal_ext.rl_algos import serialize
 from ros_jackal_ext.rl_algos.precision import Precision
@@ -161,8 +161,6 @@ def run_id_for_resume(buffer: Any, logdir: str | Path) -> str | None:
     Raises:
         BufferError: run.json is corrupt and no readable checkpoint says which run this was.
     """
-    from ros_jackal_ext.errors import BufferError
-
     clean_temporaries(logdir)
     try:
         run_id: str | None = buffer.run_id()

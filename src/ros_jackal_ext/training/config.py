@@ -17,8 +17,10 @@ from typing import Any
 from ros_jackal_ext.config import from_dict, load_yaml, spec, to_dict
 from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.envs.registration import ENV_IDS
-from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.errors import ConfigError, WorldError
+from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.rl_algos.td3 import TD3Config
+from ros_jackal_ext.sim.sdf import load_world
 
 __all__ = ["ActorsSection", "EnvSection", "RunConfig", "TrainingSection", "check_env_kwargs",
            "check_memory", "check_run", "check_worlds", "load_run_config", "replay_bytes"]
@@ -157,10 +159,6 @@ def check_worlds(config: RunConfig, *, where: str | Path) -> None:
     Raises:
         ConfigError: naming the config, the key (``env.worlds[i]``) and the world's own error.
     """
-    from ros_jackal_ext.errors import WorldError
-    from ros_jackal_ext.paths import resolve_world
-    from ros_jackal_ext.sim.sdf import load_world
-
     keyed = [(f"env.worlds[{i}]", w) for i, w in enumerate(config.env.worlds)] or \
         [("env.kwargs.world_name", str(config.env.kwargs["world_name"]))]
     for key, world in keyed:

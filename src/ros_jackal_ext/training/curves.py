@@ -14,10 +14,16 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import matplotlib
+
+matplotlib.use("Agg")  # the backend before pyplot is imported
+import matplotlib.pyplot as plt
 import numpy as np
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.training.learner import SUCCESS_THRESHOLDS
 
 __all__ = ["RunGroup", "group_runs", "load_scalar", "load_scalars", "plot_curves",
            "run_label", "steps_to_reach", "threshold_rows"]
@@ -37,8 +43,6 @@ def load_scalars(logdir: str | Path,
     Raises:
         ConfigError: no event files under ``logdir``, or none of them holds one of ``tags``.
     """
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
     folder = Path(logdir)
     if not any(folder.glob("events.out.tfevents.*")):
         msg = "expected TensorBoard event files (events.out.tfevents.*), got none"
@@ -154,11 +158,6 @@ def plot_curves(logdirs: Sequence[str | Path], output: str | Path,
     Returns:
         The written PNG path.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     unknown = [a for a in axes if a not in AXES]
     if unknown or not axes:
         msg = f"expected x axes from {sorted(AXES)}, got {list(axes)}"
@@ -203,8 +202,6 @@ def _thresholds(logdir: Path) -> dict[str, dict[str, float] | None]:
     The learner's record in progress.json; for runs from before it kept one, read off the logged
     curve (wall time only if ``train/Wall_time`` was logged).
     """
-    from ros_jackal_ext.training.learner import SUCCESS_THRESHOLDS
-
     try:
         data = json.loads((logdir / "progress.json").read_text(encoding="utf-8"))
         recorded = data["thresholds"]

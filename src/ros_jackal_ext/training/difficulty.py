@@ -20,11 +20,18 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import matplotlib
+
+matplotlib.use("Agg")  # the backend before pyplot is imported
+import matplotlib.pyplot as plt
 import numpy as np
+import shapely
 
 from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.envs.env_config import EnvConfig
+from ros_jackal_ext.envs.tasks import RandomTask
 from ros_jackal_ext.sim.geometry import World
+from ros_jackal_ext.sim.optimal import VisibilityGraph, grown_obstacles
 
 __all__ = ["WorldDifficulty", "plot_difficulty", "world_difficulty"]
 
@@ -58,12 +65,6 @@ def world_difficulty(world: World, config: EnvConfig, tasks: int, seed: int) -> 
     The sampler is the env's (same distance range, clearance and path check), so the numbers
     describe exactly the tasks training draws from this world.
     """
-    # heavy (scipy, numba, shapely): imported when measuring, so the CLI's --help stays fast
-    import shapely
-
-    from ros_jackal_ext.envs.tasks import RandomTask
-    from ros_jackal_ext.sim.optimal import VisibilityGraph, grown_obstacles
-
     sampler = RandomTask(world, min_distance=config.task_min_distance,
                          max_distance=config.task_max_distance, clearance=config.task_clearance,
                          path_radius=config.task_path_radius, max_tries=config.task_max_tries)
@@ -86,11 +87,6 @@ def world_difficulty(world: World, config: EnvConfig, tasks: int, seed: int) -> 
 def plot_difficulty(rows: Sequence[WorldDifficulty], success: Mapping[str, float],
                     output: str | Path) -> Path:
     """Per-world training success against the detour (left) and the clutter (right)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True, constrained_layout=True)
     shown = [r for r in rows if r.world in success]
     y = [success[r.world] for r in shown]

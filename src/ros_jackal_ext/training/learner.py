@@ -31,11 +31,16 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.config import to_dict
 from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.rl_algos.replay import ReplayBuffer
+from ros_jackal_ext.rl_algos.serialize import save_policy
+from ros_jackal_ext.rl_algos.td3 import TD3
 from ros_jackal_ext.training import checkpoints as ckpt
+from ros_jackal_ext.training.actor import make_env
 from ros_jackal_ext.training.buffer_dir import BufferDir, PublishedActor
 from ros_jackal_ext.training.config import RunConfig
 from ros_jackal_ext.training.episode_file import CollectedEpisode, EpisodeSpec
@@ -69,11 +74,6 @@ class Learner:
     def __init__(self, config: RunConfig, buffer: str | Path, logdir: str | Path, *,
                  resume: bool = False, init_from: str | Path | None = None,
                  should_stop: Callable[[], bool] = lambda: False):
-        import torch
-
-        from ros_jackal_ext.rl_algos.replay import ReplayBuffer
-        from ros_jackal_ext.rl_algos.td3 import TD3
-
         if resume and init_from is not None:
             msg = "expected --resume or --init-from, not both"
             raise ConfigError(msg, where="learner", field="--init-from")
@@ -318,8 +318,6 @@ class Learner:
 
         It is upstream's ``last_policy``, but loadable without pickle.
         """
-        from ros_jackal_ext.rl_algos.serialize import save_policy
-
         save_policy(policy_path(self.logdir), self.td3.actor, *self.action_bounds,
                     self.time_step)
 
@@ -369,8 +367,6 @@ def _check_env(config: RunConfig) -> tuple[list[float], list[float], float]:
     Returns the env's action bounds (low, high) and seconds per action, which the deployable
     policy file records.
     """
-    from ros_jackal_ext.training.actor import make_env
-
     env = make_env(config)
     try:
         shape: Any = env.observation_space.shape

@@ -29,7 +29,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
+from tqdm import tqdm
+
 from ros_jackal_ext.processes import parent_death_signal
+from ros_jackal_ext.training.buffer_dir import BufferDir, storage_errors
 from ros_jackal_ext.training.learner import progress_path
 
 __all__ = ["Supervisor"]
@@ -72,8 +75,6 @@ class Supervisor:
 
     def _spawn(self, args: Sequence[str], log_name: str, *, death_signal: int,
                pass_fds: Sequence[int] = ()) -> subprocess.Popen[bytes]:
-        from ros_jackal_ext.training.buffer_dir import storage_errors
-
         with storage_errors(self.log_dir):  # a read-only or full logdir: one line, no traceback
             self.log_dir.mkdir(parents=True, exist_ok=True)
             log_file = (self.log_dir / log_name).open("ab")
@@ -159,13 +160,9 @@ class Supervisor:
         return self.gave_up is not None
 
     def _stop_in_force(self) -> bool:
-        from ros_jackal_ext.training.buffer_dir import BufferDir
-
         return BufferDir(self.buffer).stop_requested()
 
     def _next_seq(self, actor_id: int) -> int:
-        from ros_jackal_ext.training.buffer_dir import BufferDir
-
         try:
             return BufferDir(self.buffer).next_seq(actor_id)
         except Exception:  # progress is a hint: never let it stop the supervision
@@ -219,8 +216,6 @@ class Supervisor:
         return progress
 
     def _report(self, message: str) -> None:
-        from tqdm import tqdm
-
         tqdm.write(f"ros_jackal_ext train: {message}", file=self.out)
 
 

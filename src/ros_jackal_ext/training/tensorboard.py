@@ -21,6 +21,9 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from torch.utils.tensorboard import SummaryWriter
+from torch.utils.tensorboard.summary import hparams
+
 from ros_jackal_ext.training.episode_file import INFO_KEYS
 
 __all__ = ["EPISODE_TAGS", "EpisodeStats", "TrainLogger", "world_tag"]
@@ -104,14 +107,10 @@ class TrainLogger:
     """A SummaryWriter on the run's logdir; on resume, events past the checkpoint are purged."""
 
     def __init__(self, logdir: str | Path, *, purge_step: int | None = None):
-        from torch.utils.tensorboard import SummaryWriter  # heavy import, learner only
-
         self.writer = SummaryWriter(log_dir=str(logdir), purge_step=purge_step)
 
     def log_config(self, config: Mapping[str, Any]) -> None:
         """The run config as a text table and as TensorBoard hparams (written once at start)."""
-        from torch.utils.tensorboard.summary import hparams
-
         flat = _flatten(config)
         rows = ["| key | value |", "|---|---|"] + [f"| {k} | {v} |" for k, v in flat.items()]
         self.writer.add_text("config", "\n".join(rows), global_step=0)
