@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import functools
 import os
+import re
 from importlib import resources
 from pathlib import Path
 
@@ -43,7 +44,7 @@ def package_root() -> Path:
         if (parent / "package.xml").is_file() and (parent / "worlds").is_dir():
             return parent
     try:
-        import rospkg  # only needed for an installed (non-editable) catkin package
+        import rospkg  # deferred: ROS only (an installed, non-editable catkin package)
 
         return Path(rospkg.RosPack().get_path("ros_jackal_ext"))
     except Exception as err:  # rospkg missing or package not on ROS_PACKAGE_PATH
@@ -158,6 +159,4 @@ def resolve_path_set(name_or_path: str | Path) -> Path:
 
 
 def _natural_key(name: str) -> list[object]:
-    import re
-
     return [int(tok) if tok.isdigit() else tok for tok in re.split(r"(\d+)", name)]

@@ -9,6 +9,8 @@ would wait for a long C call to return; SIGKILL does not).
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import os
 import signal
 from collections.abc import Callable
@@ -25,12 +27,8 @@ def _set_parent_death_signal(sig: int) -> None:
     A no-op where glibc's ``prctl`` is missing (not Linux); the parent's own shutdown then has to
     stop its children.
     """
-    try:
-        import ctypes
-
+    with contextlib.suppress(OSError):
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(_PR_SET_PDEATHSIG, int(sig))
-    except OSError:
-        pass
 
 
 def die_with_parent() -> None:

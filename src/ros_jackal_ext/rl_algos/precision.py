@@ -25,6 +25,8 @@ from typing import TYPE_CHECKING, Any
 
 import torch
 
+from ros_jackal_ext.rl_algos.replay import Batch
+
 if TYPE_CHECKING:
     from ros_jackal_ext.rl_algos.td3 import TD3Config
 
@@ -135,8 +137,7 @@ def measure_rates(config: TD3Config, device: torch.device) -> dict[str, float]:
     :data:`MEASURE_BUDGET_S` or :data:`MEASURE_MAX_UPDATES`. Nothing global is consumed: the
     networks are seeded inside TD3 and the batch comes from a private generator.
     """
-    from ros_jackal_ext.rl_algos.replay import Batch
-    from ros_jackal_ext.rl_algos.td3 import TD3
+    from ros_jackal_ext.rl_algos.td3 import TD3  # deferred: import cycle (td3 imports this module)
 
     gen = torch.Generator().manual_seed(0)
     n, shape = config.batch_size, (config.batch_size, config.stack_frame, config.obs_dim)

@@ -42,6 +42,7 @@ from typing import Any, Literal, NamedTuple
 import numpy as np
 from numba import njit
 
+from ros_jackal_ext.config import from_dict
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.sim.collision import (
     CompiledWorld,
@@ -202,8 +203,6 @@ class DynamicObstacle:
     @classmethod
     def from_dict(cls, data: dict[str, Any], where: str = "DynamicObstacle") -> DynamicObstacle:
         """Inverse of :meth:`to_dict`; unknown keys are errors naming ``where``."""
-        from ros_jackal_ext.config import from_dict
-
         return from_dict(cls, data, where=where)
 
 

@@ -30,6 +30,25 @@ from io import BytesIO
 from pathlib import Path
 from typing import Any
 
+from capstone import (  # type: ignore[import-untyped]
+    CS_ARCH_X86,
+    CS_GRP_CALL,
+    CS_GRP_JUMP,
+    CS_GRP_RET,
+    CS_MODE_64,
+    Cs,
+)
+from capstone.x86 import (  # type: ignore[import-untyped]
+    X86_OP_IMM,
+    X86_OP_MEM,
+    X86_OP_REG,
+    X86_REG_INVALID,
+    X86_REG_RBP,
+    X86_REG_RIP,
+)
+from elftools.common.exceptions import ELFError
+from elftools.elf.elffile import ELFFile
+
 from ros_jackal_ext.errors import WorldError
 from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
 
@@ -132,8 +151,6 @@ def read_plugin(path: str | Path) -> PoseAnimation:
     if data[:4] != b"\x7fELF":
         msg = f"expected an ELF shared object (a compiled Gazebo plugin), got {data[:4]!r}..."
         raise WorldError(msg, where=source)
-    from elftools.common.exceptions import ELFError
-
     try:
         image = _Image(source, data)
         start, code = image.load_function()
@@ -148,8 +165,6 @@ class _Image:
     """The parts of one ELF file that Load's code refers to: bytes by address, call targets."""
 
     def __init__(self, source: Path, data: bytes) -> None:
-        from elftools.elf.elffile import ELFFile
-
         self.source = source
         self.data = data
         self.elf = ELFFile(BytesIO(data))
@@ -240,8 +255,6 @@ class _Image:
 
     def _plt_targets(self) -> dict[int, str]:
         """PLT stub address -> the symbol its GOT slot is relocated to."""
-        from capstone.x86 import X86_OP_MEM, X86_REG_RIP  # type: ignore[import-untyped]
-
         slots: dict[int, str] = {}
         for section in self.sections:
             if section["sh_type"] == "SHT_RELA" and section["sh_link"]:
@@ -269,8 +282,6 @@ class _Image:
 
 
 def _disassemble(code: bytes, address: int) -> Iterator[Any]:
-    from capstone import CS_ARCH_X86, CS_MODE_64, Cs  # type: ignore[import-untyped]
-
     engine = Cs(CS_ARCH_X86, CS_MODE_64)
     engine.detail = True
     yield from engine.disasm(code, address)
@@ -296,8 +307,6 @@ class _Interpreter:
         return self.image.error(f"Load+{address - self.start:#x}: {message}")
 
     def run(self, code: bytes) -> PoseAnimation:
-        from capstone import CS_GRP_CALL, CS_GRP_JUMP, CS_GRP_RET
-
         end = self.start
         for insn in _disassemble(code, self.start):
             end = insn.address + insn.size
@@ -321,8 +330,6 @@ class _Interpreter:
 
     def slot(self, op: Any) -> int | None:
         """The rbp offset of a memory operand ``[rbp + disp]``, or None for other memory."""
-        from capstone.x86 import X86_REG_INVALID, X86_REG_RBP
-
         mem = op.mem
         if mem.base == X86_REG_RBP and mem.index == X86_REG_INVALID:
             return int(mem.disp)
@@ -330,8 +337,6 @@ class _Interpreter:
 
     def constant(self, insn: Any, op: Any) -> int | None:
         """The 64-bit pattern ``[rip + disp]`` reads from .rodata, or None for other memory."""
-        from capstone.x86 import X86_REG_INVALID, X86_REG_RIP
-
         mem = op.mem
         if mem.base != X86_REG_RIP or mem.index != X86_REG_INVALID or op.size != 8:
             return None
@@ -340,8 +345,6 @@ class _Interpreter:
 
     def step(self, insn: Any) -> None:
         """One non-call instruction: track the moves of the pattern, forget whatever else."""
-        from capstone.x86 import X86_OP_IMM, X86_OP_MEM, X86_OP_REG
-
         ops = insn.operands
         mnemonic = insn.mnemonic
         if mnemonic in ("mov", "movsd", "movq") and len(ops) == 2:
@@ -435,8 +438,6 @@ class _Interpreter:
 
     def call(self, insn: Any) -> bool:
         """Apply one call; True at SetAnimation (the end of what matters)."""
-        from capstone.x86 import X86_OP_IMM
-
         ops = insn.operands
         target = int(ops[0].imm) if len(ops) == 1 and ops[0].type == X86_OP_IMM else None
         name = self.image.calls.get(target) if target is not None else None

@@ -11,7 +11,7 @@ import functools
 import math
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, NamedTuple
+from typing import NamedTuple
 
 import matplotlib as mpl
 
@@ -25,11 +25,11 @@ from matplotlib.patches import Circle, Polygon
 from skimage.draw import disk, line, polygon
 
 from ros_jackal_ext.atomic import atomic_savefig
+from ros_jackal_ext.sim.collision import footprint_corners
 from ros_jackal_ext.sim.dynamic import ObstacleState
 from ros_jackal_ext.sim.geometry import Bounds, Pose2D, World
-
-if TYPE_CHECKING:  # lidar pulls in numba; drawing does not need it
-    from ros_jackal_ext.sim.lidar import LidarConfig
+from ros_jackal_ext.sim.kinematics import JackalConfig
+from ros_jackal_ext.sim.lidar import LidarConfig
 
 __all__ = ["FrameRenderer", "ScanView", "draw_world", "render_rgb", "render_sheet",
            "render_world", "scan_points"]
@@ -86,10 +86,6 @@ def _robot_corners(pose: Pose2D, footprint: tuple[float, float] | None) -> np.nd
     ``footprint`` is (length, width) in metres; None is the simulated Jackal's
     (``JackalConfig``), so a picture shows exactly the rectangle that collides.
     """
-    # numba-backed modules: imported only when a robot is drawn, so drawing a world stays light
-    from ros_jackal_ext.sim.collision import footprint_corners
-    from ros_jackal_ext.sim.kinematics import JackalConfig
-
     if footprint is None:
         robot = JackalConfig()
         return footprint_corners(pose, robot.half_length, robot.half_width)

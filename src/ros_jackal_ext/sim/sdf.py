@@ -43,6 +43,7 @@ from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError, WorldError
 from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
 from ros_jackal_ext.sim.dynamic import DynamicObstacle
+from ros_jackal_ext.sim.gazebo_plugins import read_plugin
 from ros_jackal_ext.sim.geometry import Box, Cylinder, Shape, World
 
 __all__ = ["STOCK_INCLUDES", "actor_sdf", "load_world", "read_actor", "read_animated_model",
@@ -418,8 +419,6 @@ def read_animated_model(reader: _Reader, model: Element, name: str) -> DynamicOb
     shape = _moving_shape(reader, model, where)
     if shape is None:
         return None
-    from ros_jackal_ext.sim.gazebo_plugins import read_plugin
-
     plugin = reader.plugins / filename
     try:
         animation = read_plugin(plugin)
