@@ -26,7 +26,8 @@ from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.sim.collision import CompiledWorld
 from ros_jackal_ext.sim.geometry import Pose2D
 
-__all__ = ["LidarConfig", "cast_many", "cast_scan", "mount_point", "sensor_pose"]
+__all__ = ["LidarConfig", "cast_many", "cast_scan", "mount_point", "scan_robot",
+           "sensor_pose"]
 
 
 @dataclass(frozen=True)
@@ -263,17 +264,31 @@ def cast_many(states: Any, active: np.ndarray, mount_x: float, mount_y: float,
 
     ``states``, ``boxes`` and ``cylinders`` are numba typed lists: robot ``i``'s state array
     (x, y, yaw first) and the shapes its laser sees (each robot may be in its own world, with
-    its own moving obstacles). Each robot's ranges are :func:`cast`'s from :func:`mount_point`
-    (float64 into ``ranges[i]``), written as float32 into ``out[i]``, exactly as a
-    ``Simulator.scan`` of that robot returns them.
+    its own moving obstacles). Each robot's ranges are :func:`scan_robot`'s: :func:`cast`'s
+    from :func:`mount_point` (float64 into ``ranges[i]``), written as float32 into ``out[i]``,
+    exactly as a ``Simulator.scan`` of that robot returns them (with ``range_max`` the laser's).
     """
     for k in prange(active.shape[0]):
         i = np.int64(k)  # prange counts in uint64, which typed lists take only with a warning
-        if not active[i]:
-            continue
-        state, row = states[i], ranges[i]
-        sx, sy = mount_point(state[0], state[1], state[2], mount_x, mount_y)
-        cast(sx, sy, state[2], angle_min, inc, range_min, range_max, boxes[i], cylinders[i],
-             beam_cos, beam_sin, row)
-        for j in range(row.shape[0]):
-            out[i, j] = row[j]
+        if active[i]:
+            scan_robot(states[i], mount_x, mount_y, angle_min, inc, range_min, range_max,
+                       boxes[i], cylinders[i], beam_cos, beam_sin, ranges[i], out[i])
+
+
+@njit(cache=True)
+def scan_robot(state: np.ndarray, mount_x: float, mount_y: float, angle_min: float, inc: float,
+               range_min: float, range_max: float, boxes: np.ndarray, cylinders: np.ndarray,
+               beam_cos: np.ndarray, beam_sin: np.ndarray, ranges: np.ndarray,
+               out: np.ndarray) -> None:
+    """One robot's scan of :func:`cast_many` and of ``SimulatorBatch``: ``ranges``, then ``out``.
+
+    ``ranges`` (float64) gets :func:`cast`'s ranges from the sensor at :func:`mount_point` of
+    ``state`` (x, y, yaw first), ``out`` the same as float32. A ``range_max`` below the laser's
+    gives its scan clipped at that range, bit for bit: an obstacle beyond it can only offer
+    longer ranges, so :func:`cast` skips it.
+    """
+    sx, sy = mount_point(state[0], state[1], state[2], mount_x, mount_y)
+    cast(sx, sy, state[2], angle_min, inc, range_min, range_max, boxes, cylinders, beam_cos,
+         beam_sin, ranges)
+    for j in range(ranges.shape[0]):
+        out[j] = ranges[j]

@@ -28,7 +28,8 @@ from numba import njit, prange, types
 from numba.core import config as numba_config
 from numba.typed import List
 
-from ros_jackal_ext.errors import SimulatorError
+from ros_jackal_ext.errors import ConfigError, SimulatorError
+from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.collision import (
     CompiledWorld,
     compile_world,
@@ -38,9 +39,10 @@ from ros_jackal_ext.sim.collision import (
 from ros_jackal_ext.sim.dynamic import DynamicField, DynamicObstacle, ObstacleState
 from ros_jackal_ext.sim.geometry import Pose2D, World, wrap_angle
 from ros_jackal_ext.sim.kinematics import JackalConfig, arc, limit_command, num_substeps, ramp
-from ros_jackal_ext.sim.lidar import LidarConfig, cast, cast_many, sensor_pose
+from ros_jackal_ext.sim.lidar import LidarConfig, cast, scan_robot, sensor_pose
+from ros_jackal_ext.sim.sdf import load_world
 
-__all__ = ["Simulator", "SimulatorBatch", "StepInfo", "advance_many"]
+__all__ = ["Simulator", "SimulatorBatch", "StepInfo", "step_many"]
 
 _BISECTIONS = 18
 """Contact search depth: a 0.02 m sub-step move is located to 0.02 / 2**18 < 1e-7 m."""
@@ -92,9 +94,6 @@ class Simulator:
     def from_file(cls, world: str | Path, robot: JackalConfig | None = None,
                   lidar: LidarConfig | None = None, seed: int | None = 0) -> Simulator:
         """A simulator for a world name in worlds/ (``world_3``) or a .world path."""
-        from ros_jackal_ext.paths import resolve_world
-        from ros_jackal_ext.sim.sdf import load_world
-
         return cls(load_world(resolve_world(world)), robot, lidar, seed)
 
     def seed(self, seed: int | None) -> None:
@@ -272,14 +271,14 @@ _IDS = types.Array(types.int64, 1, "C")
 class SimulatorBatch:
     """N simulators, one per robot, stepped and scanned together: the vector env's robots.
 
-    :meth:`step` is, for every robot, ``sim.step(v, w, dt)`` then ``sim.scan()``, bit for bit,
-    with the work of all robots in one numba call each, spread over the cores: the static
-    robots' collision-checked motion (:func:`advance_many`, :func:`advance` per robot) and
-    every robot's scan (:func:`~ros_jackal_ext.sim.lidar.cast_many`). A robot with moving
-    obstacles advances through its own ``DynamicField`` (one call each: its kernel keeps its
-    state in the field).
+    :meth:`step` is, for every robot, ``sim.step(v, w, dt)`` then ``sim.scan()``, bit for bit
+    (the scan clipped at ``reach``), with the work of all robots in one numba call spread over
+    the cores (:func:`step_many`): each static robot's collision-checked motion
+    (:func:`advance`) and every robot's scan (:func:`~ros_jackal_ext.sim.lidar.scan_robot`),
+    and its pose into :attr:`poses`. A robot with moving obstacles advances through its own
+    ``DynamicField`` first (one call each: its kernel keeps its state in the field).
 
-    The kernels read each robot's arrays through numba typed lists, which :meth:`bind` fills:
+    The kernel reads each robot's arrays through numba typed lists, which :meth:`bind` fills:
     bind robot ``i`` after every teleport or scenario change of its simulator (a reset may
     switch world or rebuild the moving obstacles). Only a perfect simulator can be bound
     (:meth:`batchable`): noise and imperfections draw from per-simulator generators in Python.
@@ -287,17 +286,29 @@ class SimulatorBatch:
     Args:
         size: number of robots.
         lidar: the laser every bound simulator has.
+        reach: the farthest range the scans need (m; default and at most the laser's
+            ``range_max``): every scan is the laser's clipped at it, and obstacles beyond it
+            cost the scan nothing.
+
+    Raises:
+        ConfigError: ``reach`` is not above the laser's ``range_min``.
     """
 
-    def __init__(self, size: int, lidar: LidarConfig) -> None:
+    def __init__(self, size: int, lidar: LidarConfig, reach: float | None = None) -> None:
         _prefer_workqueue()
         self.lidar = lidar
+        self.reach = lidar.range_max if reach is None else min(float(reach), lidar.range_max)
+        if not self.reach > lidar.range_min:
+            msg = f"expected a range > the laser's range_min ({lidar.range_min:g} m), got {reach!r}"
+            raise ConfigError(msg, where="SimulatorBatch", field="reach")
         self._sims: list[Simulator | None] = [None] * size
         angles = lidar.angles()
         self._beam_cos, self._beam_sin = np.cos(angles), np.sin(angles)
         self._ranges = np.empty((size, lidar.num_beams), dtype=np.float64)
         self.scans = np.zeros((size, lidar.num_beams), dtype=np.float32)
         """float32 (size, num_beams): each active robot's scan after the last step."""
+        self.poses = np.zeros((size, 3), dtype=np.float64)
+        """float64 (size, 3): each active robot's ground-truth (x, y, yaw) after the last step."""
         self.collided = np.zeros(size, dtype=np.bool_)
         """Each robot touched an obstacle during the last step."""
         self.new_contacts = np.zeros(size, dtype=np.int64)
@@ -306,8 +317,11 @@ class SimulatorBatch:
         self._w = np.zeros(size)
         self._n_sub = np.zeros(size, dtype=np.int64)
         self._h = np.zeros(size)
+        self._bound = np.zeros(size, dtype=np.bool_)
         self._static = np.zeros(size, dtype=np.bool_)
-        self._scanned = np.zeros(size, dtype=np.bool_)
+        self._max_v = np.zeros(size)  # each bound robot's JackalConfig limits and sub-step
+        self._max_w = np.zeros(size)
+        self._substep = np.ones(size)
         self._lists = {name: List.empty_list(kind) for name, kind in (
             ("states", _STATE), ("params", _STATE), ("boxes", _SHAPES), ("radii", _RADII),
             ("cylinders", _SHAPES), ("seen_boxes", _SHAPES), ("seen_cylinders", _SHAPES),
@@ -342,41 +356,69 @@ class SimulatorBatch:
         lists["cylinders"][i] = world.cylinders
         lists["seen_boxes"][i], lists["seen_cylinders"][i] = seen.boxes, seen.cylinders
         lists["box_ids"][i], lists["cyl_ids"][i] = sim._box_ids, sim._cyl_ids
+        self._bound[i] = True
         self._static[i] = field is None
+        robot = sim.robot
+        self._max_v[i], self._max_w[i], self._substep[i] = robot.max_v, robot.max_w, robot.substep
 
     def step(self, v_cmd: np.ndarray, w_cmd: np.ndarray, dt: float, active: np.ndarray) -> None:
         """Step and scan the ``active`` robots (bool (size,)) with (v_cmd, w_cmd) for ``dt`` s.
 
-        Fills :attr:`collided`, :attr:`new_contacts` and :attr:`scans` for them.
+        Fills :attr:`collided`, :attr:`new_contacts`, :attr:`poses` and :attr:`scans` for them.
+        The commands are checked before any robot moves.
 
         Raises:
-            SimulatorError: an active robot is unbound, or a command or ``dt`` is not finite.
+            SimulatorError: an active robot is unbound, or its command or ``dt`` is not finite.
         """
+        active = np.asarray(active, dtype=np.bool_)
+        v_cmd = np.asarray(v_cmd, dtype=np.float64)
+        w_cmd = np.asarray(w_cmd, dtype=np.float64)
+        unbound = np.flatnonzero(active & ~self._bound)
+        if len(unbound):
+            msg = f"expected a simulator bound for robot {unbound[0]}, got none"
+            raise SimulatorError(msg, where="SimulatorBatch.step", field="active")
+        # Simulator._targets' checks and clipping, for all robots at once.
+        bad = np.flatnonzero(active & ~(np.isfinite(v_cmd) & np.isfinite(w_cmd)))
+        if len(bad):
+            v, w = float(v_cmd[bad[0]]), float(w_cmd[bad[0]])
+            msg = f"expected finite velocities, got ({v!r}, {w!r})"
+            raise SimulatorError(msg, where="Simulator.step", field="v_cmd, w_cmd")
+        if not (math.isfinite(dt) and dt > 0.0) and active.any():
+            msg = f"expected a finite dt > 0 s, got {dt!r}"
+            raise SimulatorError(msg, where="Simulator.step", field="dt")
         static = self._static & active
-        for i in np.flatnonzero(active):
-            sim = self._sims[i]
-            if sim is None:
-                msg = f"expected a simulator bound for robot {i}, got none"
-                raise SimulatorError(msg, where="SimulatorBatch.step", field="active")
-            if not static[i]:
-                info = sim.step(float(v_cmd[i]), float(w_cmd[i]), dt)
-                self.collided[i], self.new_contacts[i] = info
-                continue
-            self._v[i], self._w[i], n_sub = sim._targets(v_cmd[i], w_cmd[i], dt)
-            self._n_sub[i], self._h[i] = n_sub, dt / n_sub
-        lists = self._lists
-        advance_many(lists["states"], self._v, self._w, self._n_sub, self._h, lists["params"],
-                     lists["boxes"], lists["radii"], lists["cylinders"], lists["box_ids"],
-                     lists["cyl_ids"], static, self.collided, self.new_contacts)
-        for i in np.flatnonzero(static):
-            sim = self._sims[i]
-            assert sim is not None  # checked above
-            sim._account(dt, bool(self.collided[i]), int(self.new_contacts[i]))
-        lidar = self.lidar
-        cast_many(lists["states"], active, lidar.mount_x, lidar.mount_y, lidar.angle_min,
-                  lidar.angle_increment, lidar.range_min, lidar.range_max,
-                  lists["seen_boxes"], lists["seen_cylinders"], self._beam_cos, self._beam_sin,
-                  self._ranges, self.scans)
+        sims = self._sims
+        for i in np.flatnonzero(active & ~static).tolist():  # moving obstacles: one call each
+            sim = sims[i]
+            assert sim is not None  # bound: checked above
+            self.collided[i], self.new_contacts[i] = sim.step(float(v_cmd[i]), float(w_cmd[i]),
+                                                             dt)
+        # limit_command and num_substeps of every robot (kinematics.py), elementwise
+        self._v = _clip(v_cmd, -self._max_v, self._max_v)
+        self._w = _clip(w_cmd, -self._max_w, self._max_w)
+        self._n_sub = np.maximum(1, np.ceil(dt / self._substep - 1e-9)).astype(np.int64)
+        self._h = dt / self._n_sub
+        lists, lidar = self._lists, self.lidar
+        laser = (lidar.mount_x, lidar.mount_y, lidar.angle_min, lidar.angle_increment,
+                 lidar.range_min, self.reach)
+        arrays = (lists["states"], self._v, self._w, self._n_sub, self._h, lists["params"],
+                  lists["boxes"], lists["radii"], lists["cylinders"], lists["box_ids"],
+                  lists["cyl_ids"], static)
+        rest = (self.collided, self.new_contacts, self.poses, laser, lists["seen_boxes"],
+                lists["seen_cylinders"], self._beam_cos, self._beam_sin, self._ranges, self.scans)
+        if active.any():
+            step_many(*arrays, active, *rest)
+        for i, hit, new in zip(np.flatnonzero(static).tolist(), self.collided[static].tolist(),
+                               self.new_contacts[static].tolist(), strict=True):
+            sim = sims[i]
+            assert sim is not None  # bound: checked above
+            sim._account(dt, hit, new)
+
+
+def _clip(x: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """``min(max(x, low), high)`` elementwise, as Python evaluates it (NaN and -0.0 included)."""
+    floored = np.where(low > x, low, x)
+    return np.where(high < floored, high, floored)
 
 
 def _prefer_workqueue() -> None:
@@ -394,21 +436,33 @@ def _prefer_workqueue() -> None:
 
 
 @njit(cache=True, parallel=True)
-def advance_many(states: Any, v_target: np.ndarray, w_target: np.ndarray, n_sub: np.ndarray,
-                 h: np.ndarray, params: Any, boxes: Any, box_radii: Any, cylinders: Any,
-                 box_ids: Any, cyl_ids: Any, active: np.ndarray, collided: np.ndarray,
-                 new_contacts: np.ndarray) -> None:
-    """:func:`advance` for every active robot ``i`` (its arrays are item ``i`` of the lists).
+def step_many(states: Any, v_target: np.ndarray, w_target: np.ndarray, n_sub: np.ndarray,
+              h: np.ndarray, params: Any, boxes: Any, box_radii: Any, cylinders: Any,
+              box_ids: Any, cyl_ids: Any, static: np.ndarray, active: np.ndarray,
+              collided: np.ndarray, new_contacts: np.ndarray, poses: np.ndarray, laser: Any,
+              seen_boxes: Any, seen_cylinders: Any, beam_cos: np.ndarray, beam_sin: np.ndarray,
+              ranges: np.ndarray, scans: np.ndarray) -> None:
+    """:class:`SimulatorBatch`'s step of every active robot ``i``, the robots over the cores.
 
-    The robots' results go to ``collided[i]`` and ``new_contacts[i]``; the robots are spread
-    over the cores.
+    Robot ``i``'s arrays are item ``i`` of the typed lists. A ``static`` robot first moves by
+    :func:`advance` (into ``collided[i]`` and ``new_contacts[i]``); then every active robot's
+    pose goes to ``poses[i]`` and its scan (:func:`~ros_jackal_ext.sim.lidar.scan_robot`, with
+    ``laser`` = (mount_x, mount_y, angle_min, angle_increment, range_min, range_max)) to
+    ``scans[i]``. One parallel call: its start-up costs ~0.1 ms on a loaded 2-core host.
     """
+    mount_x, mount_y, angle_min, inc, range_min, range_max = laser
     for k in prange(active.shape[0]):
         i = np.int64(k)  # prange counts in uint64, which typed lists take only with a warning
-        if active[i]:
-            hit, new = advance(states[i], v_target[i], w_target[i], n_sub[i], h[i], params[i],
+        if not active[i]:
+            continue
+        state = states[i]
+        if static[i]:
+            hit, new = advance(state, v_target[i], w_target[i], n_sub[i], h[i], params[i],
                                boxes[i], box_radii[i], cylinders[i], box_ids[i], cyl_ids[i])
             collided[i], new_contacts[i] = hit, new
+        poses[i, 0], poses[i, 1], poses[i, 2] = state[0], state[1], state[2]
+        scan_robot(state, mount_x, mount_y, angle_min, inc, range_min, range_max,
+                   seen_boxes[i], seen_cylinders[i], beam_cos, beam_sin, ranges[i], scans[i])
 
 
 @njit(cache=True)
