@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+import math
 from typing import Any
 
 import gymnasium as gym
@@ -10,8 +12,11 @@ import pytest
 from gymnasium.vector import AutoresetMode, SyncVectorEnv, VectorEnv
 
 import ros_jackal_ext  # noqa: F401  (registers the envs)
+from ros_jackal_ext.envs.reward import Reward
 from ros_jackal_ext.envs.vector import MotionControlContinuousLaserVector
-from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.errors import ConfigError, SimulatorError
+from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.simulator import Simulator, SimulatorBatch
 
 ENV_ID = "ros_jackal_ext/MotionControlContinuousLaser-v0"
 # Short episodes over four worlds: many resets, world switches, successes and collisions.
@@ -27,7 +32,7 @@ def _make_vec(num_envs: int, **kwargs: Any) -> VectorEnv:
 
 
 def _assert_infos_equal(ours: dict[str, Any], theirs: dict[str, Any], where: str) -> None:
-    assert sorted(ours) == sorted(theirs), where
+    assert list(ours) == list(theirs), where  # the same keys, in the same order
     for key, value in theirs.items():
         if isinstance(value, dict):
             _assert_infos_equal(ours[key], value, f"{where}[{key}]")
@@ -36,12 +41,12 @@ def _assert_infos_equal(ours: dict[str, Any], theirs: dict[str, Any], where: str
         assert np.array_equal(ours[key], value), f"{where}[{key}]"
 
 
-@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
-@pytest.mark.parametrize("extra", [{}, {"dynamic_obstacles": 4}], ids=["static", "dynamic"])
-def test_matches_sync_vector_env_step_for_step(extra: dict[str, Any]) -> None:
-    """2,000 steps of 6 robots: obs, rewards, flags and infos equal SyncVectorEnv's bit for bit."""
-    kwargs = {**EASY, **extra}
-    num_envs, steps = 6, 2000
+def _compare_with_sync(kwargs: dict[str, Any], num_envs: int, steps: int) -> tuple[int, int]:
+    """Step the vector env and SyncVectorEnv alike; every output must be equal bit for bit.
+
+    Returns:
+        (episode ends, successes) over the run.
+    """
     ours = _make_vec(num_envs, **kwargs)
     theirs = SyncVectorEnv([lambda: gym.make(ENV_ID, **kwargs) for _ in range(num_envs)])
     assert theirs.metadata["autoreset_mode"] == ours.metadata["autoreset_mode"]
@@ -69,8 +74,67 @@ def test_matches_sync_vector_env_step_for_step(extra: dict[str, Any]) -> None:
         successes += int(np.sum(got[4].get("success", np.zeros(1, bool)) & got[2]))
     ours.close()
     theirs.close()
+    return ends, successes
+
+
+@pytest.mark.slow  # over 9 s on 2 cores: the slow tier
+@pytest.mark.parametrize("extra", [{}, {"dynamic_obstacles": 4}], ids=["static", "dynamic"])
+def test_matches_sync_vector_env_step_for_step(extra: dict[str, Any]) -> None:
+    """2,000 steps of 6 robots: obs, rewards, flags and infos equal SyncVectorEnv's bit for bit."""
+    ends, successes = _compare_with_sync({**EASY, **extra}, num_envs=6, steps=2000)
     assert ends > 100  # many autoresets were compared
     assert successes > 0
+
+
+@pytest.mark.parametrize("extra", [
+    # the clearance term and the safety margin beyond laser_clip: the scans see as far
+    {"laser_clip": 1.0, "clearance_reward": -0.5, "clearance_distance": 3.0},
+    {"laser_clip": 0.3, "safety_margin": 0.2, "success_radius": 1.0},
+    # imperfections: every robot steps through its own env
+    {"domain_randomization": "mild"},
+], ids=["clearance", "safety_margin", "randomized"])
+def test_matches_sync_vector_env_with_other_terms(extra: dict[str, Any]) -> None:
+    ends, _ = _compare_with_sync({**EASY, **extra}, num_envs=4, steps=150)
+    assert ends > 5
+
+
+def test_reward_batch_is_the_scalar_reward_elementwise() -> None:
+    """Every combination of the terms, with signed zeros and ranges around the distance."""
+    reward = Reward(slack=-0.0, goal=1.0, collision=-1.0, success=20.0, failure=-10.0,
+                    clearance=-0.5, clearance_distance=0.3)
+    cases = list(itertools.product([0.0, -0.0, 0.25, -1e-17], [False, True], [False, True],
+                                   [False, True], [-0.1, -0.0, 0.0, 0.1, 0.3, math.inf]))
+    progress, collided, success, ended, nearest = (np.array(column) for column in zip(*cases,
+                                                                                     strict=True))
+    got = reward.batch(progress, collided, success, ended, nearest)
+    want = np.array([reward(*case) for case in cases])
+    assert got.dtype == np.float64
+    assert np.array_equal(np.signbit(got), np.signbit(want))
+    assert np.array_equal(got, want)
+
+
+def test_batch_scans_are_the_laser_clipped_at_its_reach() -> None:
+    sim = Simulator.from_file("world_3")
+    sim.set_pose(Pose2D(0.0, 5.0, 0.3))
+    batch = SimulatorBatch(2, sim.lidar, reach=2.0)
+    batch.bind(1, sim)
+    before = sim.pose
+    batch.step(np.array([0.0, 0.5]), np.array([0.0, 0.2]), 0.2, np.array([False, True]))
+    assert batch.poses[1].tolist() == list(sim.pose) != list(before)
+    assert np.array_equal(batch.scans[1], np.minimum(sim.scan(), np.float32(2.0)))
+    with pytest.raises(ConfigError, match="reach"):
+        SimulatorBatch(1, sim.lidar, reach=0.05)
+
+
+def test_a_non_finite_action_is_one_line_and_moves_no_robot() -> None:
+    env = MotionControlContinuousLaserVector(2, **EASY)
+    env.reset(seed=0)
+    poses = env._batch.poses.copy()
+    with pytest.raises(SimulatorError) as err:
+        env.step(np.array([[0.5, 0.0], [np.nan, 0.0]], dtype=np.float32))
+    assert "\n" not in str(err.value)
+    assert "v_cmd" in str(err.value)
+    assert np.array_equal(env._batch.poses, poses)
 
 
 def test_spaces_and_metadata() -> None:

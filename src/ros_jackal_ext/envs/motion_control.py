@@ -23,6 +23,7 @@ from ros_jackal_ext.sim.geometry import Pose2D, World
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.randomization import Imperfections
+from ros_jackal_ext.sim.render import ScanView, render_rgb
 from ros_jackal_ext.sim.scenario import Scenario
 
 __all__ = ["MotionControlContinuousLaser"]
@@ -189,8 +190,8 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
     def _conclude(self, transition: Transition) -> tuple[float, bool, bool, dict[str, Any]]:
         """Book the step that brought ``transition`` and score it: reward, ends and info.
 
-        Everything of a step but driving and the observation: the vector env (envs/vector.py)
-        drives its robots in batches and comes here for each of them.
+        Everything of a step but driving and the observation. The vector env (envs/vector.py)
+        scores its batched robots with the same operations on arrays, bit for bit.
         """
         cfg = self.config
         last_pose, pose = self._pose, transition.pose
@@ -221,11 +222,16 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         either backend.
         """
         margin, robot, lidar = self.config.safety_margin, self._robot, self._lidar
-        reach = robot.radius + margin + math.hypot(lidar.mount_x, lidar.mount_y)
-        points = lidar.base_points(scan, reach)
+        points = lidar.base_points(scan, self._margin_reach())
         zero = np.zeros(())
         gap = footprint_gap(points, zero, zero, zero, robot.half_length, robot.half_width)
         return bool(gap < margin)
+
+    def _margin_reach(self) -> float:
+        """The ranges :meth:`_breaches_margin` looks at: those below this (m)."""
+        lidar = self._lidar
+        return self._robot.radius + self.config.safety_margin + math.hypot(lidar.mount_x,
+                                                                          lidar.mount_y)
 
     def render(self) -> np.ndarray | None:
         """A uint8 (480, 480, 3) top-down frame of the episode so far (None without render_mode).
@@ -235,9 +241,6 @@ class MotionControlContinuousLaser(gym.Env[np.ndarray, np.ndarray]):
         """
         if self.render_mode is None or self._world is None or self._last is None:
             return None
-        from ros_jackal_ext.sim.lidar import LidarConfig  # drawing imports only when drawing
-        from ros_jackal_ext.sim.render import ScanView, render_rgb
-
         lidar = LidarConfig()
         scan = ScanView(self._last.scan, lidar.angle_min, lidar.angle_increment,
                         self.config.laser_clip, (lidar.mount_x, lidar.mount_y))

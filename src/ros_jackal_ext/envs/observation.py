@@ -23,7 +23,7 @@ from ros_jackal_ext.envs.env_config import EnvConfig
 from ros_jackal_ext.sim.geometry import Pose2D
 
 __all__ = ["GOAL_SCALE", "NUM_BEAMS", "OBS_SIZE", "build_observation", "fill_goal_action",
-           "observation_space", "scale_scans"]
+           "fill_goal_actions", "observation_space", "scale_scans"]
 
 NUM_BEAMS = 720
 OBS_SIZE = NUM_BEAMS + 2 + 2
@@ -91,3 +91,21 @@ def fill_goal_action(config: EnvConfig, obs: np.ndarray, pose: Pose2D, dx: float
     w_bias, w_scale = 0.5 * (config.max_w + config.min_w), 0.5 * (config.max_w - config.min_w)
     obs[NUM_BEAMS + 2] = (v - v_bias) / v_scale
     obs[NUM_BEAMS + 3] = (w - w_bias) / w_scale
+
+
+def fill_goal_actions(config: EnvConfig, obs: np.ndarray, rows: np.ndarray, yaw: np.ndarray,
+                      dx: np.ndarray, dy: np.ndarray, v: np.ndarray, w: np.ndarray) -> None:
+    """:func:`fill_goal_action` of the observations ``obs[rows]`` at once (the vector env).
+
+    ``yaw``, ``dx``, ``dy``, ``v`` and ``w`` are float64, one entry per row. Bit for bit the
+    single robot's: the same float64 operations in the same order (cos and sin from ``math``,
+    as there), then each value rounded to float32 once.
+    """
+    yaws = yaw.tolist()
+    c = np.fromiter(map(math.cos, yaws), dtype=np.float64, count=len(yaws))
+    s = np.fromiter(map(math.sin, yaws), dtype=np.float64, count=len(yaws))
+    v_bias, v_scale = 0.5 * (config.max_v + config.min_v), 0.5 * (config.max_v - config.min_v)
+    w_bias, w_scale = 0.5 * (config.max_w + config.min_w), 0.5 * (config.max_w - config.min_w)
+    obs[rows, NUM_BEAMS:] = np.stack([(c * dx + s * dy) / GOAL_SCALE - 1.0,
+                                      (c * dy - s * dx) / GOAL_SCALE - 1.0,
+                                      (v - v_bias) / v_scale, (w - w_bias) / w_scale], axis=1)

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Reward", "nearest_range"]
+__all__ = ["Reward", "nearest_range", "nearest_ranges"]
 
 
 @dataclass(frozen=True)
@@ -57,8 +57,32 @@ class Reward:
             reward += self.failure
         return reward
 
+    def batch(self, progress: np.ndarray, collided: np.ndarray, success: np.ndarray,
+              ended: np.ndarray, nearest: np.ndarray | None = None) -> np.ndarray:
+        """:meth:`__call__` elementwise over robots (the vector env), bit for bit.
+
+        The same terms added in the same order, each only where it applies (adding a 0 would
+        turn a -0.0 into 0.0); ``nearest`` may be None when the clearance weight is 0.
+        """
+        reward: np.ndarray = self.slack + self.goal * progress
+        if self.clearance and nearest is not None:
+            close = nearest < self.clearance_distance
+            floored = np.where(nearest < 0.0, 0.0, nearest)  # max(nearest, 0.0)
+            term = reward + self.clearance * (1.0 - floored / self.clearance_distance)
+            reward = np.where(close, term, reward)
+        reward = np.where(collided, reward + self.collision, reward)
+        return np.where(success, reward + self.success,
+                        np.where(ended, reward + self.failure, reward))
+
 
 def nearest_range(scan: np.ndarray) -> float:
     """The shortest finite range of a scan (m); inf when every beam is a dropout (inf or NaN)."""
     finite = scan[np.isfinite(scan)]
     return float(finite.min()) if finite.size else math.inf
+
+
+def nearest_ranges(scans: np.ndarray) -> np.ndarray:
+    """:func:`nearest_range` of each scan (rows of ``scans`` [N, beams]), as float64 (N,)."""
+    finite = np.where(np.isfinite(scans), scans, np.inf)
+    nearest: np.ndarray = finite.min(axis=1, initial=np.inf).astype(np.float64)
+    return nearest

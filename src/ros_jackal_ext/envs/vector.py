@@ -4,16 +4,25 @@
 vectorization_mode="vector_entry_point", **env_kwargs)`` builds
 :class:`MotionControlContinuousLaserVector`. It returns what a ``gymnasium.vector.SyncVectorEnv``
 over N single envs returns, step for step and bit for bit (test/envs/test_vector_env.py), but
-drives the robots' simulators as one :class:`~ros_jackal_ext.sim.simulator.SimulatorBatch`:
-the scans and the static collision checks of all robots are one numba call each, over all
-cores, and the scan scaling of the observations is one numpy call.
+drives the robots' simulators as one :class:`~ros_jackal_ext.sim.simulator.SimulatorBatch`
+(the motion, collision checks and scans of all robots are one numba call, over all cores) and
+scores them with numpy operations over the robots.
 
 Each robot is a single env, which keeps its own episode: its reset (world, task, moving
-obstacles, seeds) is the single env's reset, and after the batch has driven it, its step is
-scored by the single env's own ``_conclude`` (progress, reward, termination, truncation,
-info) and its observation built by the same functions (envs/observation.py). A robot whose
-episode drew imperfections (``domain_randomization``) steps through its single env whole: its
-noise comes from generators the batch does not run.
+obstacles, seeds) is the single env's reset. During an episode the batch drives, the vector env
+keeps the episode's bookkeeping (pose, distance to the goal, distance travelled, steps, contact
+events, clock) in arrays over the robots, and scores a step with the single env's operations on
+them: the same float64 operations in the same order (``math.hypot``, ``math.cos`` and
+``math.sin`` per robot, as there), :meth:`~.reward.Reward.batch` for the reward and
+:func:`~.observation.fill_goal_actions` for the observation. The single env's own step state is
+then its reset's; its next reset starts afresh. The batch's scans see no farther than the
+observation, the reward and the safety margin need (:func:`scan_reach`): a range beyond changes
+none of them. A robot whose episode drew imperfections (``domain_randomization``) steps through
+its single env whole: its noise comes from generators the batch does not run.
+
+Infos are built a key at a time, as ``SyncVectorEnv`` lays them out (:func:`batch_infos`): the
+batched robots' values come from the arrays, the others' (resets, unbatched robots) from their
+single env's info.
 
 Autoreset is gymnasium 1.x's ``NEXT_STEP`` (``SyncVectorEnv``'s default): the step after an
 episode ended resets that robot (``reset()`` without a seed) and returns its first observation
@@ -22,26 +31,40 @@ with reward 0 and neither flag set. ``reset(seed=s)`` seeds robot i with ``s + i
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import functools
+import math
+from collections.abc import Iterable, Sequence
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from ros_jackal_ext.envs.backends import SimBackend, Transition
+from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
-from ros_jackal_ext.envs.observation import OBS_SIZE, fill_goal_action, scale_scans
+from ros_jackal_ext.envs.observation import OBS_SIZE, fill_goal_actions, scale_scans
+from ros_jackal_ext.envs.reward import nearest_ranges
 from ros_jackal_ext.errors import ConfigError, WorldError
 from ros_jackal_ext.paths import resolve_world
+from ros_jackal_ext.sim.geometry import Pose2D
 from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.simulator import SimulatorBatch
 
-__all__ = ["MotionControlContinuousLaserVector", "batch_infos"]
+__all__ = ["MotionControlContinuousLaserVector", "batch_infos", "scan_reach"]
 
 _WHERE = "MotionControlContinuousLaserVector"
 _SINGLE_ONLY = ("backend", "ros_options")
 """Single-env keywords the vector env refuses: it drives the in-process simulator only."""
+_INFO_KEYS = ("collision", "collided", "time", "success", "goal_position", "world",
+              "distance_traveled", "start", "goal", "pose")
+"""The keys of a step's info, in the single env's order (``_info``; the test checks it)."""
+_DYNAMIC_KEYS = ("dynamic_collision", "dynamic_collision_count")
+"""The keys ``_info`` adds after those with moving obstacles."""
+_MARGIN_KEY = "margin_breach"
+"""The key ``_conclude`` adds last with a safety margin."""
+_REACH_GUARD = 0.1
+"""m the batch's scans see beyond the farthest range a step compares (:func:`scan_reach`)."""
+_new_pose = functools.partial(tuple.__new__, Pose2D)  # Pose2D from an (x, y, yaw) sequence
 
 
 class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
@@ -85,15 +108,29 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
         self.single_action_space = self.envs[0].action_space
         self.observation_space = batch_space(self.single_observation_space, num_envs)
         self.action_space = batch_space(self.single_action_space, num_envs)
-        self._batch = SimulatorBatch(num_envs, LidarConfig())  # SimBackend's laser
-        self._batched = np.zeros(num_envs, dtype=np.bool_)
+        self._reward = self.envs[0]._reward
+        self._batch = SimulatorBatch(num_envs, LidarConfig(),  # SimBackend's laser
+                                     reach=scan_reach(self.envs[0]))
+        n = num_envs
+        self._batched = np.zeros(n, dtype=np.bool_)
         """Robots whose episode the batch drives (the others step through their env)."""
-        self._elapsed = [0.0] * num_envs  # each episode's clock, as SimBackend keeps it
-        self._obs = np.zeros((num_envs, OBS_SIZE), dtype=np.float32)
-        self._rewards = np.zeros(num_envs, dtype=np.float64)
-        self._terminations = np.zeros(num_envs, dtype=np.bool_)
-        self._truncations = np.zeros(num_envs, dtype=np.bool_)
-        self._autoreset = np.zeros(num_envs, dtype=np.bool_)
+        # The batched episodes' bookkeeping: the single env's _conclude state, over the robots.
+        self._xy = np.zeros((n, 2))  # pose (x, y) after the last step
+        self._goal_xy = np.zeros((n, 2))
+        self._distance = np.zeros(n)  # to the goal, after the last step
+        self._traveled = np.zeros(n)
+        self._steps = np.zeros(n, dtype=np.int64)
+        self._contacts = np.zeros(n, dtype=np.int64)  # contact events (sim.collision_count)
+        self._elapsed = np.zeros(n)  # each episode's clock, as SimBackend keeps it
+        self._dynamic = np.zeros(n, dtype=np.bool_)  # the info has the moving-obstacle keys
+        self._labels = np.full(n, None, dtype=object)  # info["world"], ["start"], ["goal"]
+        self._starts = np.full(n, None, dtype=object)
+        self._goals = np.full(n, None, dtype=object)
+        self._obs = np.zeros((n, OBS_SIZE), dtype=np.float32)
+        self._rewards = np.zeros(n, dtype=np.float64)
+        self._terminations = np.zeros(n, dtype=np.bool_)
+        self._truncations = np.zeros(n, dtype=np.bool_)
+        self._autoreset = np.zeros(n, dtype=np.bool_)
 
     def reset(self, *, seed: int | Sequence[int | None] | None = None,
               options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
@@ -126,31 +163,33 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
         if actions.shape != self.action_space.shape:
             msg = f"expected an array of shape {self.action_space.shape}, got {actions.shape}"
             raise ConfigError(msg, where=f"{_WHERE}.step", field="actions")
+        cfg = self.config
         resetting = self._autoreset
         driven = self._batched & ~resetting
-        commands = np.zeros((2, self.num_envs))
-        for k in np.flatnonzero(driven):
-            commands[:, k] = self.envs[k]._command(actions[k])
-        batch, dt = self._batch, self.config.time_step
-        batch.step(commands[0], commands[1], dt, driven)
-        scale_scans(self.config, batch.scans, self._obs)  # other robots' rows are rewritten
-        infos = []
-        for i, env in enumerate(self.envs):
+        # the single env's _command: float(action[k]) clipped to the twist limits
+        commands = actions.astype(np.float64)
+        v = _clip(commands[:, 0], cfg.min_v, cfg.max_v)
+        w = _clip(commands[:, 1], cfg.min_w, cfg.max_w)
+        self._batch.step(v, w, cfg.time_step, driven)
+        scale_scans(cfg, self._batch.scans, self._obs)  # other robots' rows are rewritten
+        rows = np.flatnonzero(driven)
+        fast = self._conclude(rows, v[rows], w[rows]) if len(rows) else {}
+        slow: list[tuple[int, dict[str, Any]]] = []  # the infos of the other robots
+        for i in np.flatnonzero(~driven).tolist():
+            env = self.envs[i]
             if resetting[i]:
                 obs, info = env.reset()
                 self._start_episode(i, obs)
                 reward, terminated, truncated = 0.0, False, False
-            elif driven[i]:
-                reward, terminated, truncated, info = self._conclude(i, commands[:, i])
             else:
                 obs, reward, terminated, truncated, info = env.step(actions[i])
                 self._obs[i] = obs
             self._rewards[i] = reward
             self._terminations[i], self._truncations[i] = terminated, truncated
-            infos.append(info)
+            slow.append((i, info))
         self._autoreset = self._terminations | self._truncations
         return (self._obs.copy(), self._rewards.copy(), self._terminations.copy(),
-                self._truncations.copy(), batch_infos(infos))
+                self._truncations.copy(), self._infos(rows, fast, slow))
 
     def close_extras(self, **kwargs: Any) -> None:
         """Close every robot's env (and so its simulators)."""
@@ -160,31 +199,179 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
     # -- internals -----------------------------------------------------------------------------
 
     def _start_episode(self, i: int, obs: np.ndarray) -> None:
-        """Robot ``i`` was reset: take its first observation and bind its simulator."""
+        """Robot ``i`` was reset: take its first observation, its episode state and its sim."""
+        env = self.envs[i]
         self._obs[i] = obs
-        self._elapsed[i] = 0.0
-        backend = self.envs[i].backend
+        backend = env.backend
         assert isinstance(backend, SimBackend)  # __init__ refuses other backends
         sim = backend.simulator
         self._batched[i] = SimulatorBatch.batchable(sim)
         if self._batched[i]:
             self._batch.bind(i, sim)
+        pose, goal = env._pose, env._goal
+        self._xy[i] = pose.x, pose.y
+        self._goal_xy[i] = goal.x, goal.y
+        self._distance[i] = env._distance
+        self._traveled[i] = env._traveled
+        self._steps[i] = env._steps
+        self._contacts[i] = 0  # a reset's set_pose clears the simulator's count
+        self._elapsed[i] = 0.0
+        world = env._world
+        self._dynamic[i] = bool(env.scenario.dynamic_obstacles
+                                or (world is not None and world.actors))
+        self._labels[i] = env._world_label(env._world_name)
+        self._starts[i], self._goals[i] = env._start, env._goal
 
-    def _conclude(self, i: int, command: np.ndarray) -> tuple[float, bool, bool, dict[str, Any]]:
-        """Robot ``i``'s step after the batch drove it: its env scores it, as in its own step."""
-        env, batch = self.envs[i], self._batch
-        backend = env.backend
+    def _conclude(self, rows: np.ndarray, v: np.ndarray, w: np.ndarray
+                  ) -> dict[str, tuple[type, np.ndarray, np.ndarray]]:
+        """Score the batched robots ``rows`` after the batch drove them with (v, w).
+
+        The single env's ``_conclude`` and observation, on arrays: it fills the robots'
+        rewards, flags and observations and returns their info values, ``key -> (type of the
+        value in the single env's info, robots that have the key, values)``.
+        """
+        cfg, batch = self.config, self._batch
+        poses = batch.poses[rows]
+        x, y, yaw = poses[:, 0], poses[:, 1], poses[:, 2]
+        last = self._xy[rows]
+        self._xy[rows] = poses[:, :2]
+        traveled = self._traveled[rows] + _hypot(x - last[:, 0], y - last[:, 1])
+        self._traveled[rows] = traveled
+        goal = self._goal_xy[rows]
+        dx, dy = goal[:, 0] - x, goal[:, 1] - y
+        distance = _hypot(dx, dy)
+        progress = self._distance[rows] - distance
+        self._distance[rows] = distance
+        steps = self._steps[rows] + 1
+        self._steps[rows] = steps
+        contacts = self._contacts[rows] + batch.new_contacts[rows]
+        self._contacts[rows] = contacts
+        elapsed = self._elapsed[rows] + cfg.time_step
+        self._elapsed[rows] = elapsed
+        collided = batch.collided[rows]
+        success = distance < cfg.success_radius
+        margin = cfg.safety_margin > 0.0
+        breach = (np.array([self.envs[i]._breaches_margin(batch.scans[i])
+                            for i in rows.tolist()], dtype=np.bool_) if margin
+                  else np.zeros(len(rows), dtype=np.bool_))
+        terminated = success | breach | (contacts >= cfg.max_collision)
+        truncated = ~terminated & (steps >= cfg.max_step)
+        nearest = nearest_ranges(batch.scans[rows]) if self._reward.clearance else None
+        self._rewards[rows] = self._reward.batch(progress, collided | breach, success,
+                                                 terminated | truncated, nearest)
+        self._terminations[rows], self._truncations[rows] = terminated, truncated
+        fill_goal_actions(cfg, self._obs, rows, yaw, dx, dy, v, w)
+        count = len(rows)
+        values = (contacts, collided, elapsed, success,
+                  _objects(zip(dx.tolist(), dy.tolist(), strict=True), count),
+                  self._labels[rows], traveled, self._starts[rows], self._goals[rows],
+                  _objects(map(_new_pose, poses.tolist()), count))
+        kinds = (int, bool, float, bool, object, object, float, object, object, object)
+        fast = {key: (kind, rows, value)
+                for key, kind, value in zip(_INFO_KEYS, kinds, values, strict=True)}
+        moving = self._dynamic[rows]
+        if moving.any():
+            sims = [self._batch_sim(i) for i in rows[moving].tolist()]
+            hits = np.array([sim.last_contact_dynamic for sim in sims], dtype=np.bool_)
+            counts = np.array([sim.dynamic_collision_count for sim in sims], dtype=np.int64)
+            fast[_DYNAMIC_KEYS[0]] = (bool, rows[moving], hits)
+            fast[_DYNAMIC_KEYS[1]] = (int, rows[moving], counts)
+        if margin:
+            fast[_MARGIN_KEY] = (bool, rows, breach)
+        return fast
+
+    def _batch_sim(self, i: int) -> Any:
+        backend = self.envs[i].backend
         assert isinstance(backend, SimBackend)
-        sim = backend.simulator
-        self._elapsed[i] += self.config.time_step
-        transition = Transition(batch.scans[i].copy(), sim.pose, bool(batch.collided[i]),
-                                sim.collision_count, self._elapsed[i], None,
-                                dynamic_collision=sim.last_contact_dynamic,
-                                dynamic_collision_count=sim.dynamic_collision_count)
-        reward, terminated, truncated, info = env._conclude(transition)
-        v, w = (float(c) for c in command)
-        fill_goal_action(self.config, self._obs[i], *env._believed(transition), v, w)
-        return reward, terminated, truncated, info
+        return backend.simulator
+
+    def _infos(self, rows: np.ndarray, fast: dict[str, tuple[type, np.ndarray, np.ndarray]],
+               slow: list[tuple[int, dict[str, Any]]]) -> dict[str, Any]:
+        """The step's vector info, as ``SyncVectorEnv`` builds it from the robots' infos.
+
+        ``fast``: the batched robots' values (:meth:`_conclude`); ``slow``: the other robots'
+        infos. Keys in first-seen order over the robots, each array typed by the robot that
+        has the key first (:func:`batch_infos`' rules).
+        """
+        size = self.num_envs
+        firsts: list[tuple[int, Iterable[str]]] = [(i, info) for i, info in slow]
+        if len(rows):
+            tail = (_MARGIN_KEY,) if _MARGIN_KEY in fast else ()
+            moving = self._dynamic[rows]
+            if not moving.all():
+                firsts.append((int(rows[~moving][0]), _INFO_KEYS + tail))
+            if moving.any():
+                firsts.append((int(rows[moving][0]), _INFO_KEYS + _DYNAMIC_KEYS + tail))
+        firsts.sort(key=lambda item: item[0])
+        out: dict[str, Any] = {}
+        for key in dict.fromkeys(k for _, keys in firsts for k in keys):
+            have = [(i, info[key]) for i, info in slow if key in info]
+            kind, where, values = fast.get(key, (object, rows[:0], rows[:0]))
+            if have and (not len(where) or have[0][0] < where[0]):
+                first = have[0][1]
+                if isinstance(first, dict):  # a nested info: SyncVectorEnv's own vector info
+                    subs: list[dict[str, Any]] = [{} for _ in range(size)]
+                    for i, value in have:
+                        subs[i] = value
+                    array: Any = batch_infos(subs)
+                else:
+                    array = _empty(first, size)
+            else:
+                array = (np.zeros(size, dtype=kind) if kind is not object
+                         else np.full(size, None, dtype=object))
+            mask = np.zeros(size, dtype=np.bool_)
+            if not isinstance(array, dict):
+                array[where] = values
+                for i, value in have:
+                    array[i] = value
+            mask[where] = True
+            mask[[i for i, _ in have]] = True
+            out[key], out[f"_{key}"] = array, mask
+        return out
+
+
+def scan_reach(env: MotionControlContinuousLaser) -> float:
+    """How far the vector env's scans must see for ``env``'s config (m).
+
+    A step compares a range with laser_clip (the observation), clearance_distance (the
+    clearance reward, when its weight is not 0) and the safety margin's reach (when set); a
+    range beyond the largest changes no observation, reward, flag or info. The scans see
+    ``_REACH_GUARD`` further, so that float32 rounding of a clipped range never crosses one.
+    """
+    cfg = env.config
+    reach = cfg.laser_clip
+    if cfg.clearance_reward:
+        reach = max(reach, cfg.clearance_distance)
+    if cfg.safety_margin > 0.0:
+        reach = max(reach, env._margin_reach())
+    return reach + _REACH_GUARD
+
+
+def _clip(x: np.ndarray, low: float, high: float) -> np.ndarray:
+    """``min(max(x, low), high)`` elementwise, as Python evaluates it (NaN and -0.0 included)."""
+    floored = np.where(low > x, low, x)
+    clipped: np.ndarray = np.where(high < floored, high, floored)
+    return clipped
+
+
+def _hypot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``math.hypot`` elementwise: ``np.hypot`` (the C library's) differs in the last bit."""
+    return np.fromiter(map(math.hypot, x.tolist(), y.tolist()), dtype=np.float64,
+                       count=len(x))
+
+
+def _objects(items: Iterable[Any], count: int) -> np.ndarray:
+    """An object array of ``count`` items (tuples stay items, not rows)."""
+    return np.fromiter(items, dtype=object, count=count)
+
+
+def _empty(first: Any, size: int) -> np.ndarray:
+    """The array ``SyncVectorEnv`` starts an info key with when ``first`` is its first value."""
+    if type(first) in (int, float, bool) or isinstance(first, np.number):
+        return np.zeros(size, dtype=type(first))
+    if isinstance(first, np.ndarray):
+        return np.zeros((size, *first.shape), dtype=first.dtype)
+    return np.full(size, fill_value=None, dtype=object)
 
 
 def _check_worlds(worlds: Sequence[str], field: str) -> None:
@@ -195,7 +382,6 @@ def _check_worlds(worlds: Sequence[str], field: str) -> None:
         except WorldError as err:
             msg = f"expected a shipped world name (world list) or a .world file, got {world!r}"
             raise ConfigError(msg, where=_WHERE, field=field) from err
-
 
 
 def batch_infos(infos: Sequence[dict[str, Any]]) -> dict[str, Any]:
@@ -220,12 +406,7 @@ def batch_infos(infos: Sequence[dict[str, Any]]) -> dict[str, Any]:
                 subs[i] = value
             array = batch_infos(subs)
         else:
-            if type(first) in (int, float, bool) or isinstance(first, np.number):
-                array = np.zeros(size, dtype=type(first))
-            elif isinstance(first, np.ndarray):
-                array = np.zeros((size, *first.shape), dtype=first.dtype)
-            else:
-                array = np.full(size, fill_value=None, dtype=object)
+            array = _empty(first, size)
             for i, value in zip(have, values, strict=True):
                 array[i] = value
         mask = np.zeros(size, dtype=np.bool_)
