@@ -3,12 +3,18 @@
 Imports are read statically (``ast``), every ``import`` statement anywhere in a module, lazy ones
 inside functions included: a lazy import is still an arrow. What is resolved from a string at run
 time (the backend registry, ``importlib``) is not an import, by design.
+
+The CLI's rule (issue 31): every parser and handler sits in its area's ``commands.py``, which
+cli.py names; a handler imports the domain module it drives, and nowhere else does a function
+import anything without saying why (``# deferred: <reason>``).
 """
 
 from __future__ import annotations
 
 import ast
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -143,3 +149,99 @@ def test_every_module_is_named_in_the_architecture_doc():
 def test_evaluation_commands_import_no_training():
     """``difficulty`` lives in training/ beside the logs it reads; evaluate & co. need none."""
     assert sorted(d for d in GRAPH["evaluation.commands"] if _area(d) == "training") == []
+
+
+# --- the CLI: parsers in the commands modules, deferred imports only where needed (issue 31) ----
+
+COMMANDS = {m for m in MODULES if m.rpartition(".")[2] == "commands"}
+"""``sim.commands``, ``evaluation.commands``, ``training.commands``: each area's CLI."""
+
+HEAVY = ("torch", "matplotlib", "numba", "scipy", "shapely", "capstone", "tensorboard")
+"""What a commands module must not load at its top: ``--help`` would pay for it."""
+
+UNMARKED_YET = {"ros.msgs", "ros.nav_node"}
+"""Modules whose function-level imports have no ``# deferred:`` comment yet: ros/ was out of
+issue 31's change. test_the_unmarked_list_is_not_stale fails once one of them has them all."""
+
+
+def _functions_defining(file: Path, name: str) -> list[int]:
+    """Lines of every ``def name`` in ``file``, at any depth."""
+    tree = ast.parse(file.read_text(encoding="utf-8"), filename=str(file))
+    return [node.lineno for node in ast.walk(tree)
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) and node.name == name]
+
+
+def _unmarked_imports(source: str) -> list[int]:
+    """Lines of the imports inside a function whose first line has no ``# deferred:`` comment."""
+    lines = source.splitlines()
+    found = set()
+    for func in ast.walk(ast.parse(source)):
+        if isinstance(func, ast.FunctionDef | ast.AsyncFunctionDef):
+            found.update(node.lineno for node in ast.walk(func)
+                         if isinstance(node, ast.Import | ast.ImportFrom)
+                         and "# deferred:" not in lines[node.lineno - 1])
+    return sorted(found)
+
+
+def _command_modules_of_cli() -> set[str]:
+    """cli.COMMAND_MODULES, read from the source: the modules it imports by name."""
+    tree = ast.parse((PACKAGE / "cli.py").read_text(encoding="utf-8"))
+    for node in tree.body:
+        target = node.target if isinstance(node, ast.AnnAssign) else (
+            node.targets[0] if isinstance(node, ast.Assign) else None)
+        if isinstance(target, ast.Name) and target.id == "COMMAND_MODULES" and node.value:
+            return {name.removeprefix("ros_jackal_ext.") for name in ast.literal_eval(node.value)}
+    pytest.fail("cli.py: expected a COMMAND_MODULES tuple")
+
+
+def test_three_commands_modules():
+    assert sorted(COMMANDS) == ["evaluation.commands", "sim.commands", "training.commands"]
+
+
+def test_only_the_commands_modules_define_add_parser():
+    """Every parser sits in its area's commands module, never beside the code it drives."""
+    defining = sorted(m for m, file in MODULES.items() if _functions_defining(file, "add_parser"))
+    assert defining == sorted(COMMANDS)
+
+
+def test_cli_imports_only_the_commands_modules():
+    """cli.py names exactly the commands modules; statically it imports the base alone."""
+    assert sorted(_command_modules_of_cli()) == sorted(COMMANDS)
+    assert sorted({_area(d) for d in GRAPH["cli"]} - BASE) == []
+
+
+def test_building_the_parser_loads_nothing_heavy():
+    """What ``--help`` costs: the commands modules import their domain modules in the handlers."""
+    script = ("import sys\nfrom ros_jackal_ext.cli import build_parser\nbuild_parser()\n"
+              f"print(' '.join(sorted(m for m in {HEAVY!r} if m in sys.modules)))")
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         check=True, timeout=120).stdout
+    assert out.split() == []
+
+
+def test_function_level_imports_outside_the_commands_modules_say_why():
+    """A function-level import is kept only for an optional dependency (rospy, ROS messages) or a
+    genuine import cycle, with ``# deferred: <reason>`` on its (first) line; elsewhere imports
+    sit at the module's top. The commands modules' handlers defer by design (their docstrings)."""
+    bad = [f"{m}:{line}" for m, file in MODULES.items()
+           if m not in COMMANDS and m not in UNMARKED_YET
+           for line in _unmarked_imports(file.read_text(encoding="utf-8"))]
+    assert bad == []
+
+
+def test_the_unmarked_list_is_not_stale():
+    assert sorted(m for m in UNMARKED_YET
+                  if not _unmarked_imports(MODULES[m].read_text(encoding="utf-8"))) == []
+
+
+@pytest.mark.parametrize(("source", "lines"), [
+    ("import os\n\ndef f():\n    return os\n", []),
+    ("def f():\n    import os\n    return os\n", [2]),
+    ("def f():\n    import rospy  # deferred: ROS only\n", []),
+    ("class A:\n    def f(self):\n        if x:\n            from a import (  # deferred: cycle\n"
+     "                b,\n            )\n            from c import d\n", [7]),
+    ("async def f():\n    def g():\n        import os\n", [3]),
+])
+def test_unmarked_imports_finds_what_it_should(source, lines):
+    """The rule's detector itself: a function-level import without the comment is reported."""
+    assert _unmarked_imports(source) == lines
