@@ -22,8 +22,10 @@ from ros_jackal_ext.training.actor import episode_seed, make_env, world_for_epis
 from ros_jackal_ext.training.config import run_config_from_dict
 from ros_jackal_ext.training.curves import load_scalar
 
-STEPS = 80_000
-"""Env steps of the run (td3_extended_fast.yaml passes 50 % success near 75k with 6 actors)."""
+STEPS = 60_000
+"""Env steps of the run: on an AMD EPYC (AVX2) its 300-episode window ended at 0.47 success,
+while a random policy stays below 0.05; the assertion asks for random + 0.25 (the CPU kind moves the
+numbers a little, never by that margin). 80k steps cost CI another 1.5 minutes."""
 
 
 def _random_success(config_data: dict, episodes: int) -> float:
