@@ -260,7 +260,7 @@ def _wait_for_slot(buffer: BufferDir, actor_id: int, config: RunConfig,
     return not should_stop()
 
 
-def _rollout(env: Any, policy: Any, world: str, noise: float, actor_id: int, seq: int,
+def _rollout(env: Any, policy: serialize.Policy, world: str, noise: float, actor_id: int, seq: int,
              run_id: str, version: int, seed: int, should_stop: Callable[[], bool]
              ) -> CollectedEpisode | None:
     """One episode with pi(s) + N(0, noise) in [-1, 1]; None if stopped midway."""
