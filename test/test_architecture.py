@@ -159,11 +159,6 @@ COMMANDS = {m for m in MODULES if m.rpartition(".")[2] == "commands"}
 HEAVY = ("torch", "matplotlib", "numba", "scipy", "shapely", "capstone", "tensorboard")
 """What a commands module must not load at its top: ``--help`` would pay for it."""
 
-UNMARKED_YET = {"ros.msgs", "ros.nav_node"}
-"""Modules whose function-level imports have no ``# deferred:`` comment yet: ros/ was out of
-issue 31's change. test_the_unmarked_list_is_not_stale fails once one of them has them all."""
-
-
 def _functions_defining(file: Path, name: str) -> list[int]:
     """Lines of every ``def name`` in ``file``, at any depth."""
     tree = ast.parse(file.read_text(encoding="utf-8"), filename=str(file))
@@ -224,14 +219,9 @@ def test_function_level_imports_outside_the_commands_modules_say_why():
     genuine import cycle, with ``# deferred: <reason>`` on its (first) line; elsewhere imports
     sit at the module's top. The commands modules' handlers defer by design (their docstrings)."""
     bad = [f"{m}:{line}" for m, file in MODULES.items()
-           if m not in COMMANDS and m not in UNMARKED_YET
+           if m not in COMMANDS
            for line in _unmarked_imports(file.read_text(encoding="utf-8"))]
     assert bad == []
-
-
-def test_the_unmarked_list_is_not_stale():
-    assert sorted(m for m in UNMARKED_YET
-                  if not _unmarked_imports(MODULES[m].read_text(encoding="utf-8"))) == []
 
 
 @pytest.mark.parametrize(("source", "lines"), [

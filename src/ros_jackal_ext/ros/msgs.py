@@ -16,6 +16,7 @@ from pathlib import Path
 from types import ModuleType
 
 from ros_jackal_ext.errors import RosJackalExtError
+from ros_jackal_ext.paths import package_root
 
 __all__ = ["GetModelState", "GetModelStateRequest", "ModelState", "ModelStates", "SetModelState",
            "SetModelStateRequest", "devel_python_dir", "import_message_modules"]
@@ -23,8 +24,6 @@ __all__ = ["GetModelState", "GetModelStateRequest", "ModelState", "ModelStates",
 
 def devel_python_dir() -> Path:
     """The Python directory of the catkin devel space next to the package."""
-    from ros_jackal_ext.paths import package_root
-
     return package_root() / "catkin_ws/devel/lib/python3/dist-packages"
 
 

@@ -374,8 +374,8 @@ def _action_server(on_goal: Any, on_cancel: Any) -> tuple[Any, Any]:
     serves ``/move_base_simple/goal``, and says so once.
     """
     try:
-        import actionlib  # type: ignore[import-untyped]
-        from move_base_msgs.msg import (  # type: ignore[import-untyped]
+        import actionlib  # type: ignore[import-untyped]  # deferred: optional, as below
+        from move_base_msgs.msg import (  # type: ignore[import-untyped]  # deferred: optional
             MoveBaseAction,
             MoveBaseFeedback,
         )
