@@ -1,4 +1,6 @@
 import argparse
+import subprocess
+import sys
 
 import pytest
 
@@ -195,3 +197,29 @@ def test_evaluate_shows_train_s_progress_bar_on_a_terminal(tmp_path, tiny_policy
     err = capsys.readouterr().err
     assert "evaluate: 100%" in err
     assert "2/2" in err
+
+
+_LIGHT = """
+import sys
+from ros_jackal_ext.cli import main
+code = main(sys.argv[1:])
+print(code, sorted(m for m in ("torch", "numba", "matplotlib") if m in sys.modules))
+"""
+
+
+@pytest.mark.parametrize(("argv", "where"), [
+    (["evaluate", "--model", "extended_fast", "--paths", "{tmp}/none.yaml", "--out", "{tmp}/o"],
+     "{tmp}/none.yaml: file not found"),
+    (["robustness", "--model", "extended_fast", "--paths", "{tmp}/none.yaml", "--out",
+      "{tmp}/o"], "{tmp}/none.yaml: file not found"),
+    (["barn", "--model", "barn", "--worlds", "{tmp}/none", "--out", "{tmp}/o"],
+     "{tmp}/none: --worlds: no such file or folder"),
+])
+def test_a_missing_input_is_refused_before_the_heavy_imports(argv, where, tmp_path):
+    """Issue 26: a missing --paths took 3-10 s (torch, numba) to be reported."""
+    argv = [a.format(tmp=tmp_path) for a in argv]
+    done = subprocess.run([sys.executable, "-c", _LIGHT, *argv], capture_output=True,
+                          text=True, timeout=120)
+    assert done.stdout.split() == ["2", "[]"]
+    assert where.format(tmp=tmp_path) in done.stderr
+    assert not (tmp_path / "o").exists()

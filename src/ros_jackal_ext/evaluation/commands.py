@@ -23,7 +23,7 @@ from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.cli_help import BACKEND_HELP, FORCE_HELP, MODEL_HELP, SUITES
 from ros_jackal_ext.evaluation.result_dir import claim_result_dir
-from ros_jackal_ext.paths import package_root, path_set_names
+from ros_jackal_ext.paths import package_root, path_set_names, resolve_path_set
 
 __all__ = ["add_parser"]
 
@@ -118,12 +118,30 @@ def _score(args: argparse.Namespace) -> int:
     return 0
 
 
-def _evaluate(args: argparse.Namespace) -> int:
-    from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
+def _missing_input(path: str | Path | None, option: str) -> None:
+    """Refuse an input that does not exist before the heavy imports (seconds of torch, numba).
 
+    Only absence is decided here; what the file holds (and a FIFO or a folder in its place) is
+    the loader's to check, after the imports.
+
+    Raises:
+        ConfigError: a missing file or folder, or an unknown shipped path set name.
+    """
+    if path is None:
+        return
+    file = resolve_path_set(path) if option == "--paths" else Path(path)
+    if not file.exists():
+        msg = "file not found" if option == "--paths" else "no such file or folder"
+        raise ConfigError(msg, where=file, field=None if option == "--paths" else option)
+
+
+def _evaluate(args: argparse.Namespace) -> int:
     if args.runs < 1:
         msg = f"expected an integer >= 1, got {args.runs}"
         raise ConfigError(msg, where="evaluate", field="--runs")
+    _missing_input(args.paths, "--paths")
+    from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
+
     claim_result_dir(args.out, force=args.force, command="evaluate")
     records = evaluate(EvalSettings(args.model, args.paths, args.out, args.planner, args.preset,
                                     args.runs, args.seed, args.record_bags, args.backend,
@@ -141,6 +159,7 @@ def _compare(args: argparse.Namespace) -> int:
 
 
 def _analyze(args: argparse.Namespace) -> int:
+    _missing_input(args.paths, "--paths")
     from ros_jackal_ext.evaluation.evaluate import analyze_bags
 
     claim_result_dir(args.out, force=args.force, command="analyze")
@@ -344,6 +363,8 @@ def _add_barn_parser(subparsers: Any) -> None:
 
 
 def _barn(args: argparse.Namespace) -> int:
+    _missing_input(args.worlds, "--worlds")
+    _missing_input(args.plugins, "--plugins")
     from ros_jackal_ext.evaluation.barn import BarnSettings, report_line, run_barn
 
     summary = run_barn(BarnSettings(args.model, args.worlds, args.out, args.ids, args.runs,
@@ -421,6 +442,7 @@ def _add_robustness_parser(subparsers: Any) -> None:
 
 
 def _robustness(args: argparse.Namespace) -> int:
+    _missing_input(args.paths, "--paths")
     from ros_jackal_ext.evaluation.robustness import (
         RobustnessSettings,
         parse_levels,
