@@ -6,6 +6,7 @@ never copied here) and run one world once each; the rest need no world at all.
 
 import json
 import math
+import os
 import shutil
 from pathlib import Path
 from typing import Any
@@ -170,7 +171,6 @@ def test_resume_refuses_other_plugins(tmp_path):
 
 @pytest.mark.parametrize(("kwargs", "field"), [
     ({"suite": "dynabarn"}, "--plugins"),
-    ({"suite": "dynabarn", "plugins": Path("p"), "backend": "ros"}, "--backend"),
     ({"plugins": Path("p")}, "--plugins"),
     ({"suite": "moving"}, "--suite"),
 ])
@@ -199,3 +199,20 @@ def test_the_static_suite_journal_is_as_it_was(tmp_path):
     assert meta["protocol"] == "barn"
     assert "plugins" not in meta
     assert not (out / "worlds").exists()
+
+
+@pytest.mark.ros
+@pytest.mark.shared
+def test_the_ros_backend_gives_the_in_process_results(tmp_path, monkeypatch):
+    """``--backend ros``: a launched lock-step sim node with ``~plugins`` moves the cylinders."""
+    from ros_jackal_ext.paths import package_root
+
+    if not (package_root() / "catkin_ws/devel/setup.bash").is_file():
+        pytest.skip("catkin workspace not built (run ./setup.sh)")
+    monkeypatch.setenv("PATH", "/usr/bin:" + os.environ["PATH"])
+    for backend in ("sim", "ros"):
+        run_barn(settings(tmp_path / backend, backend=backend), log=lambda _: None)
+    sim, ros = ((tmp_path / b / "results.csv").read_text() for b in ("sim", "ros"))
+    assert sim.replace(str(tmp_path / "sim"), "OUT") == ros.replace(str(tmp_path / "ros"), "OUT")
+    (row,) = _rows(tmp_path / "ros")
+    assert float(row["time"]) > 1.0  # it drove among the moving cylinders, not a stub

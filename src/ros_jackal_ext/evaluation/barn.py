@@ -57,7 +57,7 @@ import numpy as np
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.bags.recorder import BagRecorder
 from ros_jackal_ext.config import from_dict
-from ros_jackal_ext.envs.backends import SimBackend, Transition
+from ros_jackal_ext.envs.backends import Transition
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.cli_help import SUITES
 from ros_jackal_ext.evaluation.path_sets import PathSet, TestPath, format_paths
@@ -527,8 +527,8 @@ def suite_plugins(settings: BarnSettings) -> Path | None:
     """The plugin folder the suite loads its worlds with: DynaBARN's, None for the static one.
 
     Raises:
-        ConfigError: an unknown suite, DynaBARN without ``--plugins`` or through ``--backend
-            ros`` (the sim node loads no plugins), ``--plugins`` with the static suite.
+        ConfigError: an unknown suite, DynaBARN without ``--plugins``, ``--plugins`` with the
+            static suite.
     """
     if settings.suite not in SUITES:
         msg = f"expected one of {', '.join(SUITES)}, got {settings.suite!r}"
@@ -541,9 +541,6 @@ def suite_plugins(settings: BarnSettings) -> Path | None:
     if settings.plugins is None:
         msg = "expected --plugins DIR, the folder of the easylibobs_<k>.so the worlds name"
         raise ConfigError(msg, where="barn", field="--plugins")
-    if settings.backend != "sim":
-        msg = "expected --backend sim with --suite dynabarn (the ROS sim node loads no plugins)"
-        raise ConfigError(msg, where="barn", field="--backend")
     return Path(settings.plugins)
 
 
@@ -763,8 +760,8 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     if done:
         log(f"resuming: {len(done)} runs in {journal}, {len(todo)} to go")
     if todo:
-        backend = (driver_backend(settings.backend, policy.time_step) if plugins is None
-                   else SimBackend(plugins=plugins))  # the worlds' cylinders: its actors
+        # DynaBARN: the plugins move the worlds' cylinders, as actors, in either backend
+        backend = driver_backend(settings.backend, policy.time_step, plugins)
         score = barn_score()
         env, tap = make_eval_env(backend, score, policy.time_step,
                                  success_radius=SUCCESS_RADIUS_M)

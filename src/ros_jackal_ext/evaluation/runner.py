@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ros_jackal_ext.envs.backends import Backend, Transition, make_backend
+from ros_jackal_ext.envs.backends import Backend, SimBackend, Transition, make_backend
 from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
 from ros_jackal_ext.evaluation.path_sets import TestPath
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, ScoreConfig, measure
@@ -81,13 +81,21 @@ class Tap:
         self.inner.close()
 
 
-def driver_backend(name: str, time_step: float) -> Backend:
+def driver_backend(name: str, time_step: float, plugins: Path | None = None) -> Backend:
     """The ``--backend`` for a driver that acts every ``time_step`` s.
 
     A sim node the ROS backend launches runs lock-step periods of the driver's own length; the
-    in-process simulator steps by whatever the env asks.
+    in-process simulator steps by whatever the env asks. ``plugins``: the folder of the model
+    plugins the worlds name (DynaBARN's), for either backend.
     """
-    return make_backend(name, {"lockstep_period": time_step} if name == "ros" else None)
+    if name == "ros":
+        options: dict[str, Any] = {"lockstep_period": time_step}
+        if plugins is not None:
+            options["plugins"] = str(plugins)
+        return make_backend(name, options)
+    if name == "sim" and plugins is not None:
+        return SimBackend(plugins=plugins)
+    return make_backend(name)
 
 
 def make_eval_env(backend: Backend, score: ScoreConfig, time_step: float = 0.2, *,
