@@ -21,8 +21,12 @@ from ros_jackal_ext.evaluation.barn import (
     BARN_START,
     JOURNAL,
     SUMMARY_KEYS,
+    BarnEntry,
     BarnSettings,
     ProtocolClock,
+    _journal_header,
+    _read_journal,
+    _write_lines,
     barn_outcome,
     barn_score,
     grid_to_metres,
@@ -407,6 +411,60 @@ def test_a_journal_line_that_is_no_run_is_dropped_with_a_warning_and_redone(tmp_
     assert any(line.startswith(f"{out / JOURNAL}: ") and "dropped" in line for line in lines)
     assert summary["runs"] == 2
     assert [(e["world_idx"], e["run"]) for e in journal_runs(out)] == [(0, 0), (1, 0)]
+
+
+HEAD_JOURNAL = Path(__file__).parent / "data" / "barn_journal_head.jsonl"
+"""A journal the untyped-dict writer wrote (dwa, two worlds x two jittered runs, and one
+DynaBARN run with contact kinds and tracks), before the entries were BarnEntry."""
+
+
+def test_a_journal_written_before_the_typed_entries_reads_and_rewrites_byte_for_byte(tmp_path):
+    warnings = []
+    header, entries = _read_journal(HEAD_JOURNAL, warnings.append)
+    assert not warnings
+    assert [e.key for e in entries] == [(0, 0), (0, 1), (1, 0), (1, 1), (0, 0)]
+    assert entries[-1].dynamic is not None
+    assert entries[-1].tracks
+    assert all(e.dynamic is None and e.tracks is None for e in entries[:-1])
+    copy = tmp_path / JOURNAL
+    _write_lines(copy, header, entries)
+    assert copy.read_bytes() == HEAD_JOURNAL.read_bytes()
+    for entry in entries:  # and each entry alone, through its JSON object
+        assert BarnEntry.from_json(json.loads(json.dumps(entry.to_json()))) == entry
+
+
+@pytest.mark.parametrize(("data", "problem"), [
+    ([1, 2], "expected a JSON object, got list"),
+    ({"world_idx": 1, "run": 0}, "expected the keys"),
+    ({"world_idx": True, "run": 0, "start": [], "times": [], "poses": [], "collided": [],
+      "return": 0, "plan": []}, "expected integer world_idx and run"),
+    ({"world_idx": 1, "run": 0, "start": [], "times": [], "poses": [], "collided": [],
+      "return": 0, "plan": []}, r"expected as many poses and contacts as times \(>= 1\)"),
+    ({"world_idx": 1, "run": 0, "start": [], "times": [0.0], "poses": [[0, 0, 0]],
+      "collided": [False], "return": None, "plan": []}, "expected a number for return"),
+])
+def test_an_entry_that_is_no_run_is_one_error_naming_its_line(data, problem):
+    with pytest.raises(ConfigError, match=rf"^runs.jsonl: entry 3: {problem}"):
+        BarnEntry.from_json(data, where="runs.jsonl: entry 3")
+
+
+def test_resume_of_a_journal_written_before_the_typed_entries(tmp_path, tiny_policy):
+    """World 0's run from the old writer's journal is kept as it was; world 1 is run."""
+    folder = barn_folder(tmp_path / "b", ids=(0, 1))
+    out = tmp_path / "out"
+    settings = BarnSettings("dwa", folder, out, runs=2, seed=3, resume=True)
+    old_lines = HEAD_JOURNAL.read_text().splitlines(keepends=True)[1:3]  # world 0, runs 0 and 1
+    header = _journal_header(settings, load_barn_worlds(folder, None))
+    out.mkdir()
+    (out / JOURNAL).write_text(json.dumps(header) + "\n" + "".join(old_lines))
+    lines = []
+    summary = run_barn(settings, log=lines.append)
+    assert lines[0].startswith("resuming: 2 runs")
+    assert summary["runs"] == 4
+    kept = (out / JOURNAL).read_text().splitlines(keepends=True)
+    assert kept[1:3] == old_lines
+    assert [(e["world_idx"], e["run"]) for e in journal_runs(out)] == [(0, 0), (0, 1),
+                                                                        (1, 0), (1, 1)]
 
 
 def test_result_directory_columns_summary_and_compare(tmp_path, tiny_policy, capsys):

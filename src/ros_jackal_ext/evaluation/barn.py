@@ -85,8 +85,8 @@ from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
 from ros_jackal_ext.sim.sdf import load_world, save_world
 
 __all__ = ["BARN_COLUMNS", "BARN_GOAL", "BARN_START", "DYNABARN_GOAL", "DYNABARN_LENGTH_M",
-           "DYNABARN_START", "JOURNAL", "ROW_PRESET", "SUITES", "SUMMARY_KEYS", "BarnOutcome",
-           "BarnSettings", "BarnWorld", "ProtocolClock", "barn_columns",
+           "DYNABARN_START", "JOURNAL", "ROW_PRESET", "SUITES", "SUMMARY_KEYS", "BarnEntry",
+           "BarnOutcome", "BarnSettings", "BarnWorld", "ProtocolClock", "barn_columns",
            "barn_markdown", "barn_outcome", "barn_score", "barn_summary", "grid_to_metres",
            "load_barn_worlds", "optimal_length", "parse_ids", "plugins_sha256", "reference_path",
            "report_line", "run_barn", "start_pose", "suite_plugins"]
@@ -567,6 +567,91 @@ ENTRY_LISTS = ("start", "times", "poses", "collided", "plan")
 """Keys of a journal entry that hold lists (with ``world_idx``, ``run`` and ``return``)."""
 
 
+@dataclass(frozen=True)
+class BarnEntry:
+    """One finished run as a line of ``OUT/runs.jsonl``: what ``--resume`` rebuilds it from.
+
+    The fields hold the JSON values as written (lists of floats and booleans, ``return`` as the
+    number it was), so an entry read back writes the same bytes (:meth:`to_json`, in the same key
+    order); :meth:`record` turns it into the runner's arrays. ``dynamic`` and ``tracks`` are
+    there (not None) for runs with moving obstacles only.
+    """
+
+    world_idx: int
+    run: int
+    start: list[float]
+    """The run's start pose (x, y, yaw): the protocol's, or a jittered one."""
+    times: list[float]
+    poses: list[list[float]]
+    collided: list[bool]
+    episode_return: float | None
+    """The env's return (the JSON key ``return``; a read entry always has a number)."""
+    plan: list[list[float]]
+    """The last global plan, [N, 2] (empty without a planner)."""
+    dynamic: list[bool] | None = None
+    """Per sample: the latest contact was with a moving obstacle."""
+    tracks: dict[str, list[list[float]]] | None = None
+    """Each moving obstacle's positions while present."""
+
+    @property
+    def key(self) -> tuple[int, int]:
+        """(world_idx, run): which run of the sweep this is."""
+        return self.world_idx, self.run
+
+    @classmethod
+    def from_record(cls, idx: int, run: int, start: tuple[float, float, float],
+                    record: RunRecord) -> BarnEntry:
+        """A finished run of world ``idx``; with moving obstacles also contact kinds, tracks."""
+        s = record.samples
+        moving = s.dynamic is not None
+        return cls(idx, run, list(start), s.times.tolist(), s.poses.tolist(),
+                   [bool(c) for c in s.collided], record.episode_return,
+                   np.asarray(record.plan).tolist(),
+                   [bool(d) for d in s.dynamic] if s.dynamic is not None else None,
+                   {name: xy.tolist() for name, xy in record.tracks.items()} if moving else None)
+
+    def to_json(self) -> dict[str, Any]:
+        """The journal line's object (``json.dumps`` of it is the line)."""
+        data: dict[str, Any] = {"world_idx": self.world_idx, "run": self.run,
+                                "start": self.start, "times": self.times, "poses": self.poses,
+                                "collided": self.collided, "return": self.episode_return,
+                                "plan": self.plan}
+        if self.dynamic is not None:
+            data["dynamic"] = self.dynamic
+        if self.tracks is not None:
+            data["tracks"] = self.tracks
+        return data
+
+    @classmethod
+    def from_json(cls, data: Any, where: str | Path | None = None) -> BarnEntry:
+        """A journal line's object back, checked.
+
+        Raises:
+            ConfigError: not a run (not an object, a missing key, a wrong type, too few
+                samples); its ``message`` says why, ``where`` names the line.
+        """
+        problem = _entry_problem(data)
+        if problem is not None:
+            raise ConfigError(problem, where=where)
+        return cls(data["world_idx"], data["run"], data["start"], data["times"], data["poses"],
+                   data["collided"], data["return"], data["plan"], data.get("dynamic"),
+                   data.get("tracks"))
+
+    def record(self, world: BarnWorld) -> tuple[RunRecord, BarnOutcome]:
+        """The runner's record of this run in ``world`` (measured again) and its outcome."""
+        samples = RunSamples(np.asarray(self.times, dtype=np.float64),
+                             np.asarray(self.poses, dtype=np.float64).reshape(-1, 3),
+                             np.asarray(self.collided, dtype=bool), world.goal,
+                             None if self.dynamic is None else np.asarray(self.dynamic, dtype=bool))
+        plan = np.asarray(self.plan, dtype=np.float64).reshape(-1, 2)
+        tracks = {str(name): np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+                  for name, xy in (self.tracks or {}).items()}
+        record = RunRecord(_test_path(world), self.run, samples,
+                           measure(samples, SUCCESS_RADIUS_M), self.episode_return, plan, tracks)
+        return record, barn_outcome(samples.times, samples.poses, samples.collided,
+                                    world.length, world.goal)
+
+
 def _entry_problem(entry: Any) -> str | None:
     """Why a journal line cannot be a run (so it is redone), or None if it can."""
     if not isinstance(entry, dict):
@@ -593,7 +678,7 @@ def _entry_problem(entry: Any) -> str | None:
 
 
 def _read_journal(file: Path, warn: Callable[[str], None]
-                  ) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+                  ) -> tuple[dict[str, Any], list[BarnEntry]]:
     """Header and run entries.
 
     A torn last line (an interrupted append) is dropped, and so is any line that is no run
@@ -619,29 +704,29 @@ def _read_journal(file: Path, warn: Callable[[str], None]
         raise ConfigError(msg, where=file)
     runs = []
     for k, entry in enumerate(entries[1:], start=2):
-        problem = _entry_problem(entry)
-        if problem is None:
-            runs.append(entry)
-        else:
-            warn(f"{file}: entry {k}: dropped ({problem}); its run is done again")
+        try:
+            runs.append(BarnEntry.from_json(entry, where=f"{file}: entry {k}"))
+        except ConfigError as err:
+            warn(f"{file}: entry {k}: dropped ({err.message}); its run is done again")
     return entries[0], runs
 
 
-def _write_lines(file: Path, entries: Sequence[dict[str, Any]]) -> None:
-    atomic_write_text(file, "".join(json.dumps(e) + "\n" for e in entries))
+def _write_lines(file: Path, header: dict[str, Any], entries: Sequence[BarnEntry]) -> None:
+    atomic_write_text(file, "".join(json.dumps(e) + "\n"
+                                    for e in [header, *(e.to_json() for e in entries)]))
 
 
-def _append(file: Path, entry: dict[str, Any]) -> None:
+def _append(file: Path, entry: BarnEntry) -> None:
     """Append one run, flushed and fsynced: what --resume trusts after a crash."""
     with file.open("a", encoding="utf-8") as handle:
-        handle.write(json.dumps(entry) + "\n")
+        handle.write(json.dumps(entry.to_json()) + "\n")
         handle.flush()
         os.fsync(handle.fileno())
 
 
 def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld],
                   warn: Callable[[str], None]
-                  ) -> tuple[Path, dict[tuple[int, int], dict[str, Any]]]:
+                  ) -> tuple[Path, dict[tuple[int, int], BarnEntry]]:
     """Start or continue OUT/runs.jsonl; returns it and the runs already in it.
 
     Raises:
@@ -662,16 +747,15 @@ def _open_journal(settings: BarnSettings, worlds: Sequence[BarnWorld],
                    f"{json.dumps(diff)}")
             raise ConfigError(msg, where=file, field="--resume")
         wanted = {(w.idx, run) for w in worlds for run in range(settings.runs)}
-        done: dict[tuple[int, int], dict[str, Any]] = {}
+        done: dict[tuple[int, int], BarnEntry] = {}
         for entry in entries:
-            key = (int(entry["world_idx"]), int(entry["run"]))
-            if key in wanted:
-                done.setdefault(key, entry)
-        _write_lines(file, [old, *done.values()])  # drops a torn line before appending
+            if entry.key in wanted:
+                done.setdefault(entry.key, entry)
+        _write_lines(file, old, list(done.values()))  # drops a torn line before appending
         return file, done
     try:
         out.mkdir(parents=True, exist_ok=True)
-        _write_lines(file, [header])
+        _write_lines(file, header, [])
     except OSError as err:  # OUT is a file, lies under a file, or cannot be written
         msg = f"expected a folder that can be created and written, got {err.strerror or err}"
         raise ConfigError(msg, where=out, field="--out") from err
@@ -684,35 +768,6 @@ def _test_path(world: BarnWorld, start: tuple[float, float, float] | None = None
     """The runner's path: the world's start (or ``start``, a jittered one) and goal."""
     return TestPath(world.name, world.start if start is None else start, world.goal,
                     world.length, str(world.world), description)
-
-
-def _entry(idx: int, run: int, start: tuple[float, float, float], record: RunRecord
-           ) -> dict[str, Any]:
-    """A run as a journal line; with moving obstacles also their contact kinds and tracks."""
-    s = record.samples
-    entry = {"world_idx": idx, "run": run, "start": list(start), "times": s.times.tolist(),
-             "poses": s.poses.tolist(), "collided": [bool(c) for c in s.collided],
-             "return": record.episode_return, "plan": np.asarray(record.plan).tolist()}
-    if s.dynamic is not None:
-        entry["dynamic"] = [bool(d) for d in s.dynamic]
-        entry["tracks"] = {name: xy.tolist() for name, xy in record.tracks.items()}
-    return entry
-
-
-def _record(world: BarnWorld, entry: dict[str, Any]) -> tuple[RunRecord, BarnOutcome]:
-    """A journal entry back to the runner's record (measured again) and its outcome."""
-    dynamic = entry.get("dynamic")
-    samples = RunSamples(np.asarray(entry["times"], dtype=np.float64),
-                         np.asarray(entry["poses"], dtype=np.float64).reshape(-1, 3),
-                         np.asarray(entry["collided"], dtype=bool), world.goal,
-                         None if dynamic is None else np.asarray(dynamic, dtype=bool))
-    plan = np.asarray(entry["plan"], dtype=np.float64).reshape(-1, 2)
-    tracks = {str(name): np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-              for name, xy in entry.get("tracks", {}).items()}
-    record = RunRecord(_test_path(world), int(entry["run"]), samples,
-                       measure(samples, SUCCESS_RADIUS_M), entry["return"], plan, tracks)
-    return record, barn_outcome(samples.times, samples.poses, samples.collided, world.length,
-                                world.goal)
 
 
 ROW_PRESET = "movebase"
@@ -784,10 +839,10 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
                 finally:
                     if recorder is not None:
                         recorder.close()
-                entry = _entry(w.idx, run, start, record)
+                entry = BarnEntry.from_record(w.idx, run, start, record)
                 _append(journal, entry)
                 done[(w.idx, run)] = entry
-                outcome = _record(w, entry)[1]
+                outcome = entry.record(w)[1]
                 log(f"{w.name} run {run}: {outcome.status}, time {outcome.time:.2f} s, "
                     f"metric {outcome.metric:.4f}")
         finally:
@@ -797,7 +852,7 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
 
 
 def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
-           done: dict[tuple[int, int], dict[str, Any]]) -> dict[str, Any]:
+           done: dict[tuple[int, int], BarnEntry]) -> dict[str, Any]:
     """Every run is in: the standard result directory, then summary.json (last, atomically)."""
     planner, _ = planner_mode(settings.planner, settings.lookahead, "barn")
     out = Path(settings.out)
@@ -809,7 +864,7 @@ def _write(settings: BarnSettings, worlds: Sequence[BarnWorld],
     for w in worlds:
         outcomes = []
         for run in range(settings.runs):
-            record, outcome = _record(w, done[(w.idx, run)])
+            record, outcome = done[(w.idx, run)].record(w)
             records.append(record)
             extra.append(barn_columns(w.idx, outcome))
             outcomes.append(outcome)
