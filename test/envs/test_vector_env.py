@@ -12,10 +12,13 @@ import pytest
 from gymnasium.vector import AutoresetMode, SyncVectorEnv, VectorEnv
 
 import ros_jackal_ext  # noqa: F401  (registers the envs)
+from ros_jackal_ext.envs.env_config import env_config
+from ros_jackal_ext.envs.observation import scale_scans
 from ros_jackal_ext.envs.reward import Reward
 from ros_jackal_ext.envs.vector import MotionControlContinuousLaserVector
 from ros_jackal_ext.errors import ConfigError, SimulatorError
 from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.simulator import Simulator, SimulatorBatch
 
 ENV_ID = "ros_jackal_ext/MotionControlContinuousLaser-v0"
@@ -114,16 +117,38 @@ def test_reward_batch_is_the_scalar_reward_elementwise() -> None:
 
 
 def test_batch_scans_are_the_laser_clipped_at_its_reach() -> None:
+    """reach clips the scans; clip writes them scaled as the observation scales them."""
     sim = Simulator.from_file("world_3")
     sim.set_pose(Pose2D(0.0, 5.0, 0.3))
-    batch = SimulatorBatch(2, sim.lidar, reach=2.0)
+    obs = np.full((2, 724), 7.0, dtype=np.float32)
+    batch = SimulatorBatch(2, sim.lidar, reach=2.0, clip=1.5, scaled=obs)
     batch.bind(1, sim)
     before = sim.pose
     batch.step(np.array([0.0, 0.5]), np.array([0.0, 0.2]), 0.2, np.array([False, True]))
     assert batch.poses[1].tolist() == list(sim.pose) != list(before)
-    assert np.array_equal(batch.scans[1], np.minimum(sim.scan(), np.float32(2.0)))
-    with pytest.raises(ConfigError, match="reach"):
-        SimulatorBatch(1, sim.lidar, reach=0.05)
+    scan = sim.scan()
+    assert np.array_equal(batch.scans[1], np.minimum(scan, np.float32(2.0)))
+    want = np.full(724, 7.0, dtype=np.float32)
+    scale_scans(env_config({"laser_clip": 1.5}), scan, want)
+    assert np.array_equal(obs[1], want)
+    assert np.all(obs[0] == 7.0)  # an inactive robot's row is left alone
+
+
+@pytest.mark.parametrize(("kwargs", "field"), [
+    ({"reach": 0.05}, "reach"),
+    ({"clip": 0.0}, "clip"),
+    ({"clip": float("nan")}, "clip"),
+    ({"scaled": np.zeros((2, 724))}, "scaled"),  # float64
+    ({"scaled": np.zeros((3, 724), dtype=np.float32)}, "scaled"),
+    ({"scaled": np.zeros((2, 100), dtype=np.float32)}, "scaled"),
+    ({"scaled": np.zeros((2, 1448), dtype=np.float32)[:, ::2]}, "scaled"),  # not contiguous
+])
+def test_bad_batch_arguments_are_one_line_naming_them(kwargs: dict[str, Any],
+                                                      field: str) -> None:
+    with pytest.raises(ConfigError) as err:
+        SimulatorBatch(2, LidarConfig(), **kwargs)
+    assert err.value.field == field
+    assert "\n" not in str(err.value)
 
 
 def test_a_non_finite_action_is_one_line_and_moves_no_robot() -> None:

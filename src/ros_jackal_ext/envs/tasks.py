@@ -102,8 +102,11 @@ class ClearanceRaster:
 
     def cell_of(self, xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(row, col) of the cells holding the points (clipped to the grid)."""
-        cols = np.clip(((xs - self.x0) / self.resolution).astype(np.int64), 0, self.shape[1] - 1)
-        rows = np.clip(((ys - self.y0) / self.resolution).astype(np.int64), 0, self.shape[0] - 1)
+        # np.minimum/np.maximum: np.clip's Python wrapper costs as much as the arithmetic here
+        cols = np.minimum(np.maximum(((xs - self.x0) / self.resolution).astype(np.int64), 0),
+                          self.shape[1] - 1)
+        rows = np.minimum(np.maximum(((ys - self.y0) / self.resolution).astype(np.int64), 0),
+                          self.shape[0] - 1)
         return rows, cols
 
 
@@ -174,11 +177,15 @@ class RandomTask:
             ok = ((dist >= self.min_distance) & (dist <= self.max_distance)
                   & (label[:BATCH] == label[BATCH:]))
             clear = self._cand_sure[cells]
-            unsure = np.flatnonzero(~clear & np.concatenate([ok, ok]))
-            clear[unsure] = surface_distance(xs[unsure], ys[unsure],
-                                             *self._obstacles) >= self.clearance
-            ok &= clear[:BATCH] & clear[BATCH:]
             hits = np.flatnonzero(ok)
+            if len(hits) and clear[hits[0]] and clear[hits[0] + BATCH]:
+                hits = hits[:1]  # the first candidate is clear throughout: no exact check
+            else:
+                unsure = np.flatnonzero(~clear & np.concatenate([ok, ok]))
+                clear[unsure] = surface_distance(xs[unsure], ys[unsure],
+                                                 *self._obstacles) >= self.clearance
+                ok &= clear[:BATCH] & clear[BATCH:]
+                hits = np.flatnonzero(ok)
             if len(hits):
                 i, j = int(hits[0]), int(hits[0]) + BATCH
                 return (Pose2D(float(xs[i]), float(ys[i]), float(yaws[i])),

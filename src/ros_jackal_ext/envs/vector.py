@@ -5,8 +5,9 @@ vectorization_mode="vector_entry_point", **env_kwargs)`` builds
 :class:`MotionControlContinuousLaserVector`. It returns what a ``gymnasium.vector.SyncVectorEnv``
 over N single envs returns, step for step and bit for bit (test/envs/test_vector_env.py), but
 drives the robots' simulators as one :class:`~ros_jackal_ext.sim.simulator.SimulatorBatch`
-(the motion, collision checks and scans of all robots are one numba call, over all cores) and
-scores them with numpy operations over the robots.
+(the motion, collision checks and scans of all robots, and the scans' entries of their
+observations, are one numba call over all cores) and scores them with numpy operations over
+the robots.
 
 Each robot is a single env, which keeps its own episode: its reset (world, task, moving
 obstacles, seeds) is the single env's reset. During an episode the batch drives, the vector env
@@ -42,7 +43,7 @@ from gymnasium.vector.utils import batch_space
 
 from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
-from ros_jackal_ext.envs.observation import OBS_SIZE, fill_goal_actions, scale_scans
+from ros_jackal_ext.envs.observation import OBS_SIZE, fill_goal_actions
 from ros_jackal_ext.envs.reward import nearest_ranges
 from ros_jackal_ext.errors import ConfigError, WorldError
 from ros_jackal_ext.paths import resolve_world
@@ -109,9 +110,11 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
         self.observation_space = batch_space(self.single_observation_space, num_envs)
         self.action_space = batch_space(self.single_action_space, num_envs)
         self._reward = self.envs[0]._reward
-        self._batch = SimulatorBatch(num_envs, LidarConfig(),  # SimBackend's laser
-                                     reach=scan_reach(self.envs[0]))
         n = num_envs
+        self._obs = np.zeros((n, OBS_SIZE), dtype=np.float32)
+        # The batch writes the beam entries of the batched robots' observations (scale_scans').
+        self._batch = SimulatorBatch(n, LidarConfig(), reach=scan_reach(self.envs[0]),
+                                     clip=config.laser_clip, scaled=self._obs)
         self._batched = np.zeros(n, dtype=np.bool_)
         """Robots whose episode the batch drives (the others step through their env)."""
         # The batched episodes' bookkeeping: the single env's _conclude state, over the robots.
@@ -126,7 +129,6 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
         self._labels = np.full(n, None, dtype=object)  # info["world"], ["start"], ["goal"]
         self._starts = np.full(n, None, dtype=object)
         self._goals = np.full(n, None, dtype=object)
-        self._obs = np.zeros((n, OBS_SIZE), dtype=np.float32)
         self._rewards = np.zeros(n, dtype=np.float64)
         self._terminations = np.zeros(n, dtype=np.bool_)
         self._truncations = np.zeros(n, dtype=np.bool_)
@@ -170,10 +172,8 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
         commands = actions.astype(np.float64)
         v = _clip(commands[:, 0], cfg.min_v, cfg.max_v)
         w = _clip(commands[:, 1], cfg.min_w, cfg.max_w)
-        self._batch.step(v, w, cfg.time_step, driven)
-        scale_scans(cfg, self._batch.scans, self._obs)  # other robots' rows are rewritten
-        rows = np.flatnonzero(driven)
-        fast = self._conclude(rows, v[rows], w[rows]) if len(rows) else {}
+        self._batch.step(v, w, cfg.time_step, driven)  # and the driven rows' beam entries
+        fast = self._conclude(driven, v, w) if driven.any() else {}
         slow: list[tuple[int, dict[str, Any]]] = []  # the infos of the other robots
         for i in np.flatnonzero(~driven).tolist():
             env = self.envs[i]
@@ -189,7 +189,7 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
             slow.append((i, info))
         self._autoreset = self._terminations | self._truncations
         return (self._obs.copy(), self._rewards.copy(), self._terminations.copy(),
-                self._truncations.copy(), self._infos(rows, fast, slow))
+                self._truncations.copy(), self._infos(driven, fast, slow))
 
     def close_extras(self, **kwargs: Any) -> None:
         """Close every robot's env (and so its simulators)."""
@@ -222,110 +222,118 @@ class MotionControlContinuousLaserVector(VectorEnv[np.ndarray, np.ndarray, np.nd
         self._labels[i] = env._world_label(env._world_name)
         self._starts[i], self._goals[i] = env._start, env._goal
 
-    def _conclude(self, rows: np.ndarray, v: np.ndarray, w: np.ndarray
-                  ) -> dict[str, tuple[type, np.ndarray, np.ndarray]]:
-        """Score the batched robots ``rows`` after the batch drove them with (v, w).
+    def _conclude(self, driven: np.ndarray, v: np.ndarray, w: np.ndarray
+                  ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Score the batched robots (``driven``) after the batch drove them with (v, w).
 
-        The single env's ``_conclude`` and observation, on arrays: it fills the robots'
-        rewards, flags and observations and returns their info values, ``key -> (type of the
-        value in the single env's info, robots that have the key, values)``.
+        The single env's ``_conclude`` and observation, on arrays over all robots: the
+        driven robots' rewards, flags, observation entries and bookkeeping are written; the
+        other robots' entries are left to be overwritten (each of them resets or steps its env
+        after this, and a reset starts its bookkeeping afresh). Returns the driven robots'
+        info values, ``key -> (robots that have the key, values over all robots)``, each
+        value array of the type ``SyncVectorEnv`` gives that key when a driven robot has it
+        first.
         """
         cfg, batch = self.config, self._batch
-        poses = batch.poses[rows]
+        poses = batch.poses
         x, y, yaw = poses[:, 0], poses[:, 1], poses[:, 2]
-        last = self._xy[rows]
-        self._xy[rows] = poses[:, :2]
-        traveled = self._traveled[rows] + _hypot(x - last[:, 0], y - last[:, 1])
-        self._traveled[rows] = traveled
-        goal = self._goal_xy[rows]
-        dx, dy = goal[:, 0] - x, goal[:, 1] - y
+        moved = _hypot(x - self._xy[:, 0], y - self._xy[:, 1])
+        self._xy[:] = poses[:, :2]
+        self._traveled += moved
+        dx, dy = self._goal_xy[:, 0] - x, self._goal_xy[:, 1] - y
         distance = _hypot(dx, dy)
-        progress = self._distance[rows] - distance
-        self._distance[rows] = distance
-        steps = self._steps[rows] + 1
-        self._steps[rows] = steps
-        contacts = self._contacts[rows] + batch.new_contacts[rows]
-        self._contacts[rows] = contacts
-        elapsed = self._elapsed[rows] + cfg.time_step
-        self._elapsed[rows] = elapsed
-        collided = batch.collided[rows]
+        progress = self._distance - distance
+        self._distance = distance
+        self._steps += 1
+        self._contacts += batch.new_contacts
+        self._elapsed += cfg.time_step
+        collided = batch.collided.copy()
         success = distance < cfg.success_radius
         margin = cfg.safety_margin > 0.0
-        breach = (np.array([self.envs[i]._breaches_margin(batch.scans[i])
-                            for i in rows.tolist()], dtype=np.bool_) if margin
-                  else np.zeros(len(rows), dtype=np.bool_))
-        terminated = success | breach | (contacts >= cfg.max_collision)
-        truncated = ~terminated & (steps >= cfg.max_step)
-        nearest = nearest_ranges(batch.scans[rows]) if self._reward.clearance else None
-        self._rewards[rows] = self._reward.batch(progress, collided | breach, success,
-                                                 terminated | truncated, nearest)
-        self._terminations[rows], self._truncations[rows] = terminated, truncated
-        fill_goal_actions(cfg, self._obs, rows, yaw, dx, dy, v, w)
-        count = len(rows)
-        values = (contacts, collided, elapsed, success,
-                  _objects(zip(dx.tolist(), dy.tolist(), strict=True), count),
-                  self._labels[rows], traveled, self._starts[rows], self._goals[rows],
-                  _objects(map(_new_pose, poses.tolist()), count))
-        kinds = (int, bool, float, bool, object, object, float, object, object, object)
-        fast = {key: (kind, rows, value)
-                for key, kind, value in zip(_INFO_KEYS, kinds, values, strict=True)}
-        moving = self._dynamic[rows]
-        if moving.any():
-            sims = [self._batch_sim(i) for i in rows[moving].tolist()]
-            hits = np.array([sim.last_contact_dynamic for sim in sims], dtype=np.bool_)
-            counts = np.array([sim.dynamic_collision_count for sim in sims], dtype=np.int64)
-            fast[_DYNAMIC_KEYS[0]] = (bool, rows[moving], hits)
-            fast[_DYNAMIC_KEYS[1]] = (int, rows[moving], counts)
+        breach = np.zeros(self.num_envs, dtype=np.bool_)
         if margin:
-            fast[_MARGIN_KEY] = (bool, rows, breach)
+            for i in np.flatnonzero(driven).tolist():
+                breach[i] = self.envs[i]._breaches_margin(batch.scans[i])
+        terminated = success | breach | (self._contacts >= cfg.max_collision)
+        truncated = ~terminated & (self._steps >= cfg.max_step)
+        nearest = nearest_ranges(batch.scans) if self._reward.clearance else None
+        self._rewards[:] = self._reward.batch(progress, collided | breach, success,
+                                              terminated | truncated, nearest)
+        self._terminations[:], self._truncations[:] = terminated, truncated
+        fill_goal_actions(cfg, self._obs, slice(None), yaw, dx, dy, v, w)
+        size = self.num_envs
+        values = (self._contacts.copy(), collided, self._elapsed.copy(), success,
+                  _objects(zip(dx.tolist(), dy.tolist(), strict=True), size),
+                  self._labels.copy(), self._traveled.copy(), self._starts.copy(),
+                  self._goals.copy(), _objects(map(_new_pose, poses.tolist()), size))
+        fast = {key: (driven, value) for key, value in zip(_INFO_KEYS, values, strict=True)}
+        moving = driven & self._dynamic
+        if moving.any():
+            hits = np.zeros(size, dtype=np.bool_)
+            counts = np.zeros(size, dtype=np.int64)
+            for i in np.flatnonzero(moving).tolist():
+                sim = self._simulator(i)
+                hits[i], counts[i] = sim.last_contact_dynamic, sim.dynamic_collision_count
+            fast[_DYNAMIC_KEYS[0]] = (moving, hits)
+            fast[_DYNAMIC_KEYS[1]] = (moving, counts)
+        if margin:
+            fast[_MARGIN_KEY] = (driven, breach)
         return fast
 
-    def _batch_sim(self, i: int) -> Any:
+    def _simulator(self, i: int) -> Any:
         backend = self.envs[i].backend
-        assert isinstance(backend, SimBackend)
+        assert isinstance(backend, SimBackend)  # __init__ refuses other backends
         return backend.simulator
 
-    def _infos(self, rows: np.ndarray, fast: dict[str, tuple[type, np.ndarray, np.ndarray]],
+    def _infos(self, driven: np.ndarray, fast: dict[str, tuple[np.ndarray, np.ndarray]],
                slow: list[tuple[int, dict[str, Any]]]) -> dict[str, Any]:
         """The step's vector info, as ``SyncVectorEnv`` builds it from the robots' infos.
 
-        ``fast``: the batched robots' values (:meth:`_conclude`); ``slow``: the other robots'
+        ``fast``: the driven robots' values (:meth:`_conclude`); ``slow``: the other robots'
         infos. Keys in first-seen order over the robots, each array typed by the robot that
-        has the key first (:func:`batch_infos`' rules).
+        has the key first (:func:`batch_infos`' rules), 0 (None) where a robot lacks it.
         """
         size = self.num_envs
-        firsts: list[tuple[int, Iterable[str]]] = [(i, info) for i, info in slow]
-        if len(rows):
-            tail = (_MARGIN_KEY,) if _MARGIN_KEY in fast else ()
-            moving = self._dynamic[rows]
-            if not moving.all():
-                firsts.append((int(rows[~moving][0]), _INFO_KEYS + tail))
-            if moving.any():
-                firsts.append((int(rows[moving][0]), _INFO_KEYS + _DYNAMIC_KEYS + tail))
+        firsts: list[tuple[int, Iterable[str]]] = list(slow)
+        tail = (_MARGIN_KEY,) if _MARGIN_KEY in fast else ()
+        for robots, keys in ((driven & ~self._dynamic, _INFO_KEYS + tail),
+                             (driven & self._dynamic, _INFO_KEYS + _DYNAMIC_KEYS + tail)):
+            if robots.any():
+                firsts.append((int(robots.argmax()), keys))
         firsts.sort(key=lambda item: item[0])
+        shared: dict[int, tuple[int, np.ndarray, int]] = {}  # per have mask: first, missing
         out: dict[str, Any] = {}
         for key in dict.fromkeys(k for _, keys in firsts for k in keys):
-            have = [(i, info[key]) for i, info in slow if key in info]
-            kind, where, values = fast.get(key, (object, rows[:0], rows[:0]))
-            if have and (not len(where) or have[0][0] < where[0]):
-                first = have[0][1]
-                if isinstance(first, dict):  # a nested info: SyncVectorEnv's own vector info
+            have_slow = [(i, info[key]) for i, info in slow if key in info]
+            have, values = fast.get(key, (None, None))
+            first_fast, missing, lacking = size, driven, 0
+            if have is not None:
+                if id(have) not in shared:
+                    missing = ~have
+                    shared[id(have)] = (int(have.argmax()) if have.any() else size, missing,
+                                        int(np.count_nonzero(missing)))
+                first_fast, missing, lacking = shared[id(have)]
+            array: Any
+            if have_slow and have_slow[0][0] < first_fast:
+                first = have_slow[0][1]
+                if isinstance(first, dict):  # a nested info: a vector info of its own
                     subs: list[dict[str, Any]] = [{} for _ in range(size)]
-                    for i, value in have:
+                    for i, value in have_slow:
                         subs[i] = value
-                    array: Any = batch_infos(subs)
+                    array = batch_infos(subs)
                 else:
                     array = _empty(first, size)
+                    if have is not None and values is not None:
+                        array[have] = values[have]
             else:
-                array = (np.zeros(size, dtype=kind) if kind is not object
-                         else np.full(size, None, dtype=object))
-            mask = np.zeros(size, dtype=np.bool_)
+                array = values  # _conclude's own array, typed as the driven robots' values
+                if lacking > len(have_slow):  # robots with no value for the key: 0 (None)
+                    array[missing] = None if array.dtype == object else 0
             if not isinstance(array, dict):
-                array[where] = values
-                for i, value in have:
+                for i, value in have_slow:
                     array[i] = value
-            mask[where] = True
-            mask[[i for i, _ in have]] = True
+            mask = np.zeros(size, dtype=np.bool_) if have is None else have.copy()
+            mask[[i for i, _ in have_slow]] = True
             out[key], out[f"_{key}"] = array, mask
         return out
 

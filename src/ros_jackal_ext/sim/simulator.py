@@ -178,8 +178,8 @@ class Simulator:
     def _targets(self, v_cmd: float, w_cmd: float, dt: float) -> tuple[float, float, int]:
         """Validate a command and return its clipped twist and sub-step count (step's first half).
 
-        :class:`SimulatorBatch` runs the halves around its batched kernel, so a batched step is
-        this class's step.
+        :class:`SimulatorBatch` does both halves elementwise around its batched kernel, so a
+        batched step is this class's step.
         """
         if not (math.isfinite(v_cmd) and math.isfinite(w_cmd)):
             msg = f"expected finite velocities, got ({v_cmd!r}, {w_cmd!r})"
@@ -275,8 +275,9 @@ class SimulatorBatch:
     (the scan clipped at ``reach``), with the work of all robots in one numba call spread over
     the cores (:func:`step_many`): each static robot's collision-checked motion
     (:func:`advance`) and every robot's scan (:func:`~ros_jackal_ext.sim.lidar.scan_robot`),
-    and its pose into :attr:`poses`. A robot with moving obstacles advances through its own
-    ``DynamicField`` first (one call each: its kernel keeps its state in the field).
+    its pose into :attr:`poses` and, with ``clip``, its scan as the policy sees it into
+    :attr:`scaled`. A robot with moving obstacles advances through its own ``DynamicField``
+    first (one call each: its kernel keeps its state in the field).
 
     The kernel reads each robot's arrays through numba typed lists, which :meth:`bind` fills:
     bind robot ``i`` after every teleport or scenario change of its simulator (a reset may
@@ -289,18 +290,42 @@ class SimulatorBatch:
         reach: the farthest range the scans need (m; default and at most the laser's
             ``range_max``): every scan is the laser's clipped at it, and obstacles beyond it
             cost the scan nothing.
+        clip: the observation's laser_clip (m): each scan is also written as the policy's
+            beam entries, ``2 min(r, clip) / clip - 1`` in float32 exactly as
+            ``envs.observation.scale_scans`` computes them, into ``scaled[:, :num_beams]``.
+            None: no such entries.
+        scaled: float32 C (size, >= num_beams), where those entries go (the vector env's
+            observations); by default an array of the batch's own.
 
     Raises:
-        ConfigError: ``reach`` is not above the laser's ``range_min``.
+        ConfigError: ``reach`` is not above the laser's ``range_min``, ``clip`` is not > 0,
+            or ``scaled`` has the wrong type or shape.
     """
 
-    def __init__(self, size: int, lidar: LidarConfig, reach: float | None = None) -> None:
+    def __init__(self, size: int, lidar: LidarConfig, reach: float | None = None,
+                 clip: float | None = None, scaled: np.ndarray | None = None) -> None:
         _prefer_workqueue()
         self.lidar = lidar
         self.reach = lidar.range_max if reach is None else min(float(reach), lidar.range_max)
         if not self.reach > lidar.range_min:
             msg = f"expected a range > the laser's range_min ({lidar.range_min:g} m), got {reach!r}"
             raise ConfigError(msg, where="SimulatorBatch", field="reach")
+        if clip is not None and not (math.isfinite(clip) and clip > 0.0):
+            msg = f"expected a finite range > 0 m or None, got {clip!r}"
+            raise ConfigError(msg, where="SimulatorBatch", field="clip")
+        if scaled is None:
+            scaled = np.zeros((size, lidar.num_beams), dtype=np.float32)
+        if (not isinstance(scaled, np.ndarray) or scaled.dtype != np.float32
+                or scaled.ndim != 2 or scaled.shape[0] != size
+                or scaled.shape[1] < lidar.num_beams or not scaled.flags.c_contiguous):
+            msg = (f"expected a C-contiguous float32 array of shape ({size}, >= "
+                   f"{lidar.num_beams}), got {getattr(scaled, 'shape', scaled)!r}")
+            raise ConfigError(msg, where="SimulatorBatch", field="scaled")
+        self.scaled = scaled
+        """float32: each active robot's scaled beams after the last step (with ``clip``)."""
+        # scale_scans' float32 constants: the clip and 2 / clip as numpy rounds them
+        self._scale = (np.float32(0.0 if clip is None else clip),
+                       np.float32(0.0 if clip is None else 2.0 / clip))
         self._sims: list[Simulator | None] = [None] * size
         angles = lidar.angles()
         self._beam_cos, self._beam_sin = np.cos(angles), np.sin(angles)
@@ -317,9 +342,12 @@ class SimulatorBatch:
         self._w = np.zeros(size)
         self._n_sub = np.zeros(size, dtype=np.int64)
         self._h = np.zeros(size)
+        self._dt = math.nan  # the dt that _n_sub and _h are for
         self._bound = np.zeros(size, dtype=np.bool_)
         self._static = np.zeros(size, dtype=np.bool_)
-        self._max_v = np.zeros(size)  # each bound robot's JackalConfig limits and sub-step
+        self._min_v = np.zeros(size)  # each bound robot's JackalConfig limits and sub-step
+        self._max_v = np.zeros(size)
+        self._min_w = np.zeros(size)
         self._max_w = np.zeros(size)
         self._substep = np.ones(size)
         self._lists = {name: List.empty_list(kind) for name, kind in (
@@ -359,7 +387,10 @@ class SimulatorBatch:
         self._bound[i] = True
         self._static[i] = field is None
         robot = sim.robot
-        self._max_v[i], self._max_w[i], self._substep[i] = robot.max_v, robot.max_w, robot.substep
+        self._min_v[i], self._max_v[i] = -robot.max_v, robot.max_v  # limit_command's bounds
+        self._min_w[i], self._max_w[i] = -robot.max_w, robot.max_w
+        self._substep[i] = robot.substep
+        self._dt = math.nan
 
     def step(self, v_cmd: np.ndarray, w_cmd: np.ndarray, dt: float, active: np.ndarray) -> None:
         """Step and scan the ``active`` robots (bool (size,)) with (v_cmd, w_cmd) for ``dt`` s.
@@ -373,31 +404,36 @@ class SimulatorBatch:
         active = np.asarray(active, dtype=np.bool_)
         v_cmd = np.asarray(v_cmd, dtype=np.float64)
         w_cmd = np.asarray(w_cmd, dtype=np.float64)
-        unbound = np.flatnonzero(active & ~self._bound)
-        if len(unbound):
-            msg = f"expected a simulator bound for robot {unbound[0]}, got none"
+        if not self._bound[active].all():
+            robot = int((active & ~self._bound).argmax())
+            msg = f"expected a simulator bound for robot {robot}, got none"
             raise SimulatorError(msg, where="SimulatorBatch.step", field="active")
         # Simulator._targets' checks and clipping, for all robots at once.
-        bad = np.flatnonzero(active & ~(np.isfinite(v_cmd) & np.isfinite(w_cmd)))
-        if len(bad):
-            v, w = float(v_cmd[bad[0]]), float(w_cmd[bad[0]])
-            msg = f"expected finite velocities, got ({v!r}, {w!r})"
-            raise SimulatorError(msg, where="Simulator.step", field="v_cmd, w_cmd")
+        if not (np.isfinite(v_cmd).all() and np.isfinite(w_cmd).all()):
+            bad = np.flatnonzero(active & ~(np.isfinite(v_cmd) & np.isfinite(w_cmd)))
+            if len(bad):
+                v, w = float(v_cmd[bad[0]]), float(w_cmd[bad[0]])
+                msg = f"expected finite velocities, got ({v!r}, {w!r})"
+                raise SimulatorError(msg, where="Simulator.step", field="v_cmd, w_cmd")
         if not (math.isfinite(dt) and dt > 0.0) and active.any():
             msg = f"expected a finite dt > 0 s, got {dt!r}"
             raise SimulatorError(msg, where="Simulator.step", field="dt")
         static = self._static & active
+        moving = active ^ static
         sims = self._sims
-        for i in np.flatnonzero(active & ~static).tolist():  # moving obstacles: one call each
-            sim = sims[i]
-            assert sim is not None  # bound: checked above
-            self.collided[i], self.new_contacts[i] = sim.step(float(v_cmd[i]), float(w_cmd[i]),
-                                                             dt)
+        if moving.any():  # moving obstacles: one call each
+            for i in np.flatnonzero(moving).tolist():
+                sim = sims[i]
+                assert sim is not None  # bound: checked above
+                self.collided[i], self.new_contacts[i] = sim.step(float(v_cmd[i]),
+                                                                 float(w_cmd[i]), dt)
         # limit_command and num_substeps of every robot (kinematics.py), elementwise
-        self._v = _clip(v_cmd, -self._max_v, self._max_v)
-        self._w = _clip(w_cmd, -self._max_w, self._max_w)
-        self._n_sub = np.maximum(1, np.ceil(dt / self._substep - 1e-9)).astype(np.int64)
-        self._h = dt / self._n_sub
+        self._v = _clip(v_cmd, self._min_v, self._max_v)
+        self._w = _clip(w_cmd, self._min_w, self._max_w)
+        if self._dt != dt:  # the sub-steps change only with dt (and a bind)
+            self._n_sub = np.maximum(1, np.ceil(dt / self._substep - 1e-9)).astype(np.int64)
+            self._h = dt / self._n_sub
+            self._dt = dt
         lists, lidar = self._lists, self.lidar
         laser = (lidar.mount_x, lidar.mount_y, lidar.angle_min, lidar.angle_increment,
                  lidar.range_min, self.reach)
@@ -405,14 +441,17 @@ class SimulatorBatch:
                   lists["boxes"], lists["radii"], lists["cylinders"], lists["box_ids"],
                   lists["cyl_ids"], static)
         rest = (self.collided, self.new_contacts, self.poses, laser, lists["seen_boxes"],
-                lists["seen_cylinders"], self._beam_cos, self._beam_sin, self._ranges, self.scans)
+                lists["seen_cylinders"], self._beam_cos, self._beam_sin, self._ranges, self.scans,
+                self._scale, self.scaled)
         if active.any():
             step_many(*arrays, active, *rest)
-        for i, hit, new in zip(np.flatnonzero(static).tolist(), self.collided[static].tolist(),
-                               self.new_contacts[static].tolist(), strict=True):
-            sim = sims[i]
-            assert sim is not None  # bound: checked above
-            sim._account(dt, hit, new)
+        # Simulator._account of the static robots: their clocks, and their contact events
+        for i in np.flatnonzero(static).tolist():
+            sims[i]._time += dt  # type: ignore[union-attr]  # bound: checked above
+        contacts = static & (self.new_contacts > 0)
+        if contacts.any():
+            for i in np.flatnonzero(contacts).tolist():
+                sims[i]._collision_count += int(self.new_contacts[i])  # type: ignore[union-attr]
 
 
 def _clip(x: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
@@ -441,16 +480,21 @@ def step_many(states: Any, v_target: np.ndarray, w_target: np.ndarray, n_sub: np
               box_ids: Any, cyl_ids: Any, static: np.ndarray, active: np.ndarray,
               collided: np.ndarray, new_contacts: np.ndarray, poses: np.ndarray, laser: Any,
               seen_boxes: Any, seen_cylinders: Any, beam_cos: np.ndarray, beam_sin: np.ndarray,
-              ranges: np.ndarray, scans: np.ndarray) -> None:
+              ranges: np.ndarray, scans: np.ndarray, scale: Any, scaled: np.ndarray) -> None:
     """:class:`SimulatorBatch`'s step of every active robot ``i``, the robots over the cores.
 
     Robot ``i``'s arrays are item ``i`` of the typed lists. A ``static`` robot first moves by
     :func:`advance` (into ``collided[i]`` and ``new_contacts[i]``); then every active robot's
     pose goes to ``poses[i]`` and its scan (:func:`~ros_jackal_ext.sim.lidar.scan_robot`, with
     ``laser`` = (mount_x, mount_y, angle_min, angle_increment, range_min, range_max)) to
-    ``scans[i]``. One parallel call: its start-up costs ~0.1 ms on a loaded 2-core host.
+    ``scans[i]``, and with ``scale`` = (clip, 2 / clip) as float32 (clip > 0) to
+    ``scaled[i, :beams]`` as ``envs.observation.scale_scans`` does: fmin with the clip, max
+    with 0, times 2 / clip, minus 1, each in float32. One parallel call: its start-up costs
+    ~0.1 ms on a loaded 2-core host.
     """
     mount_x, mount_y, angle_min, inc, range_min, range_max = laser
+    clip, gain = scale
+    one, zero = np.float32(1.0), np.float32(0.0)
     for k in prange(active.shape[0]):
         i = np.int64(k)  # prange counts in uint64, which typed lists take only with a warning
         if not active[i]:
@@ -463,6 +507,12 @@ def step_many(states: Any, v_target: np.ndarray, w_target: np.ndarray, n_sub: np
         poses[i, 0], poses[i, 1], poses[i, 2] = state[0], state[1], state[2]
         scan_robot(state, mount_x, mount_y, angle_min, inc, range_min, range_max,
                    seen_boxes[i], seen_cylinders[i], beam_cos, beam_sin, ranges[i], scans[i])
+        if clip > zero:
+            for j in range(scans.shape[1]):
+                r = scans[i, j]
+                b = r if r < clip else clip  # np.fmin: NaN and +inf read as the clip
+                b = b if b > zero else zero  # np.maximum with 0 (its -0.0 ends as -1 too)
+                scaled[i, j] = b * gain - one
 
 
 @njit(cache=True)
