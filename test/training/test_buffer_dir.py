@@ -56,6 +56,22 @@ def test_policy_of_a_foreign_format_is_an_error(tmp_path: Path) -> None:
         buffer.load_policy()
 
 
+@pytest.mark.parametrize("content", [
+    b"",  # empty
+    (10**12).to_bytes(8, "little") + b"{}",  # a header longer than the file
+    (7).to_bytes(8, "little") + b"not-json",  # a header that is not JSON
+    (2).to_bytes(8, "little") + b"[]",  # a JSON header that is not an object
+])
+def test_a_published_actor_with_a_broken_header_is_one_buffer_error(tmp_path: Path,
+                                                                     content: bytes) -> None:
+    buffer = BufferDir(tmp_path)
+    buffer.publish_policy(_policy(1))
+    (buffer.policy_dir / "actor_00000001.safetensors").write_bytes(content)
+    with pytest.raises(BufferError, match=r"actor_00000001\.safetensors: expected a complete "
+                                          r"safetensors file, got"):
+        buffer.load_policy()
+
+
 def test_next_seq_survives_a_lost_state_file_and_deleted_episodes(tmp_path: Path) -> None:
     buffer = BufferDir(tmp_path)
     assert buffer.next_seq(4) == 0

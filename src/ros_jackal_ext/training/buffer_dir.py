@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import io
 import json
 import logging
 import os
@@ -43,6 +44,7 @@ from safetensors.torch import load as load_safetensors  # bytes -> tensors, neve
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text, is_temporary
 from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.files import NotRegularFileError, file_kind, read_regular_bytes
+from ros_jackal_ext.training.episode_file import safetensors_header
 
 __all__ = ["PUBLISHED_ACTOR_FORMAT", "BufferDir", "PublishedActor", "retry_when_disk_full",
            "storage_error", "storage_errors"]
@@ -520,13 +522,11 @@ def _require_real_dir(path: Path) -> None:
 def _read_policy(path: Path) -> PublishedActor:
     try:
         data = read_regular_bytes(path, limit=POLICY_LIMIT, no_follow=True)
-        tensors = load_safetensors(data)
-        length = int.from_bytes(data[:8], "little")
-        header = json.loads(data[8:8 + length]).get("__metadata__") or {}
-    except FileNotFoundError:
-        raise
     except NotRegularFileError as err:
         raise BufferError(str(err).removeprefix(f"{path}: "), where=path) from err
+    header = safetensors_header(io.BytesIO(data), len(data), path)[0].get("__metadata__") or {}
+    try:
+        tensors = load_safetensors(data)
     except Exception as err:  # safetensors' own error type for a bad header or size
         msg = f"expected a complete safetensors file, got {err}"
         raise BufferError(msg, where=path) from err

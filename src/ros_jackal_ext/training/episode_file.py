@@ -35,7 +35,7 @@ from ros_jackal_ext.errors import BufferError
 from ros_jackal_ext.files import NotRegularFileError, open_regular
 
 __all__ = ["EPISODE_FORMAT", "EPISODE_VERSION", "INFO_KEYS", "CollectedEpisode", "EpisodeSpec",
-           "read_episode", "write_episode"]
+           "read_episode", "safetensors_header", "write_episode"]
 
 EPISODE_FORMAT = "ros_jackal_ext.episode"
 EPISODE_VERSION = 1
@@ -121,7 +121,7 @@ def read_episode(path: str | Path, spec: EpisodeSpec) -> CollectedEpisode:
         raise BufferError(msg, where=file) from err
     with os.fdopen(fd, "rb") as handle:
         size = os.fstat(fd).st_size
-        header, data_start = _read_header(handle, size, file)
+        header, data_start = safetensors_header(handle, size, file)
         metadata = header.pop("__metadata__", None)
         if not isinstance(metadata, dict) or not all(
                 isinstance(v, str) for v in metadata.values()):
@@ -150,8 +150,15 @@ MAX_HEADER_BYTES = 1 << 20
 """An episode's JSON header is a few hundred bytes; refuse to read more than 1 MiB of it."""
 
 
-def _read_header(handle: Any, size: int, file: Path) -> tuple[dict[str, Any], int]:
-    """The safetensors JSON header (checked to fit in the file) and where the data starts."""
+def safetensors_header(handle: Any, size: int, file: Path) -> tuple[dict[str, Any], int]:
+    """The safetensors JSON header (checked to fit in the file) and where the data starts.
+
+    The one reader of the format's header for the buffer directory's files (episodes and the
+    published actor): ``handle`` is at the file's start, ``size`` its length in bytes.
+
+    Raises:
+        BufferError: a file too short for its header, or a header that is not a JSON object.
+    """
     prefix = handle.read(8)
     if len(prefix) < 8:
         msg = f"expected a complete safetensors file, got {size} bytes"
