@@ -93,8 +93,9 @@ def fill_goal_action(config: EnvConfig, obs: np.ndarray, pose: Pose2D, dx: float
     obs[NUM_BEAMS + 3] = (w - w_bias) / w_scale
 
 
-def fill_goal_actions(config: EnvConfig, obs: np.ndarray, rows: np.ndarray, yaw: np.ndarray,
-                      dx: np.ndarray, dy: np.ndarray, v: np.ndarray, w: np.ndarray) -> None:
+def fill_goal_actions(config: EnvConfig, obs: np.ndarray, rows: np.ndarray | slice,
+                      yaw: np.ndarray, dx: np.ndarray, dy: np.ndarray, v: np.ndarray,
+                      w: np.ndarray) -> None:
     """:func:`fill_goal_action` of the observations ``obs[rows]`` at once (the vector env).
 
     ``yaw``, ``dx``, ``dy``, ``v`` and ``w`` are float64, one entry per row. Bit for bit the
@@ -106,6 +107,7 @@ def fill_goal_actions(config: EnvConfig, obs: np.ndarray, rows: np.ndarray, yaw:
     s = np.fromiter(map(math.sin, yaws), dtype=np.float64, count=len(yaws))
     v_bias, v_scale = 0.5 * (config.max_v + config.min_v), 0.5 * (config.max_v - config.min_v)
     w_bias, w_scale = 0.5 * (config.max_w + config.min_w), 0.5 * (config.max_w - config.min_w)
-    obs[rows, NUM_BEAMS:] = np.stack([(c * dx + s * dy) / GOAL_SCALE - 1.0,
-                                      (c * dy - s * dx) / GOAL_SCALE - 1.0,
-                                      (v - v_bias) / v_scale, (w - w_bias) / w_scale], axis=1)
+    obs[rows, NUM_BEAMS] = (c * dx + s * dy) / GOAL_SCALE - 1.0
+    obs[rows, NUM_BEAMS + 1] = (c * dy - s * dx) / GOAL_SCALE - 1.0
+    obs[rows, NUM_BEAMS + 2] = (v - v_bias) / v_scale
+    obs[rows, NUM_BEAMS + 3] = (w - w_bias) / w_scale

@@ -378,12 +378,9 @@ class SimulatorBatch:
         self._sims[i] = sim
         world, field = sim.compiled_world, sim._dynamic
         seen = field if field is not None else world
-        lists = self._lists
-        lists["states"][i], lists["params"][i] = sim._state, sim._params
-        lists["boxes"][i], lists["radii"][i] = world.boxes, world.box_radii
-        lists["cylinders"][i] = world.cylinders
-        lists["seen_boxes"][i], lists["seen_cylinders"][i] = seen.boxes, seen.cylinders
-        lists["box_ids"][i], lists["cyl_ids"][i] = sim._box_ids, sim._cyl_ids
+        _set_items(i, *self._lists.values(), sim._state, sim._params, _readonly(world.boxes),
+                   _readonly(world.box_radii), _readonly(world.cylinders),
+                   _readonly(seen.boxes), _readonly(seen.cylinders), sim._box_ids, sim._cyl_ids)
         self._bound[i] = True
         self._static[i] = field is None
         robot = sim.robot
@@ -452,6 +449,28 @@ class SimulatorBatch:
         if contacts.any():
             for i in np.flatnonzero(contacts).tolist():
                 sims[i]._collision_count += int(self.new_contacts[i])  # type: ignore[union-attr]
+
+
+def _readonly(array: np.ndarray) -> np.ndarray:
+    """A read-only view: the typed lists' shape arrays are read-only (compiled worlds are)."""
+    view = array.view()
+    view.flags.writeable = False
+    return view
+
+
+@njit(cache=True)
+def _set_items(i: int, states: Any, params: Any, boxes: Any, radii: Any, cylinders: Any,
+               seen_boxes: Any, seen_cylinders: Any, box_ids: Any, cyl_ids: Any,
+               state: np.ndarray, param: np.ndarray, box: np.ndarray, radius: np.ndarray,
+               cylinder: np.ndarray, seen_box: np.ndarray, seen_cylinder: np.ndarray,
+               box_id: np.ndarray, cyl_id: np.ndarray) -> None:
+    """Item ``i`` of every typed list of :meth:`SimulatorBatch.bind`, in one call.
+
+    A typed list's item set from Python is one numba call each, ~5 us.
+    """
+    states[i], params[i], boxes[i], radii[i], cylinders[i] = state, param, box, radius, cylinder
+    seen_boxes[i], seen_cylinders[i], box_ids[i], cyl_ids[i] = (seen_box, seen_cylinder,
+                                                                 box_id, cyl_id)
 
 
 def _clip(x: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
