@@ -378,9 +378,13 @@ class SimulatorBatch:
         self._sims[i] = sim
         world, field = sim.compiled_world, sim._dynamic
         seen = field if field is not None else world
-        _set_items(i, *self._lists.values(), sim._state, sim._params, _readonly(world.boxes),
-                   _readonly(world.box_radii), _readonly(world.cylinders),
-                   _readonly(seen.boxes), _readonly(seen.cylinders), sim._box_ids, sim._cyl_ids)
+        lists = self._lists
+        _set_items(i, lists["states"], lists["params"], lists["boxes"], lists["radii"],
+                   lists["cylinders"], lists["seen_boxes"], lists["seen_cylinders"],
+                   lists["box_ids"], lists["cyl_ids"], sim._state, sim._params,
+                   _readonly(world.boxes), _readonly(world.box_radii),
+                   _readonly(world.cylinders), _readonly(seen.boxes), _readonly(seen.cylinders),
+                   sim._box_ids, sim._cyl_ids)
         self._bound[i] = True
         self._static[i] = field is None
         robot = sim.robot
