@@ -9,6 +9,7 @@ Every reader of a file that a user or another process chose goes through this mo
 * :func:`read_regular_bytes` opens with ``O_NONBLOCK`` (a FIFO opens at once instead of waiting
   for a writer) and optionally ``O_NOFOLLOW``, then checks the *open* descriptor with ``fstat``,
   so a file swapped for a FIFO between a check and the open is still refused;
+* :func:`read_json` parses such a file's content as JSON, with one error type per caller;
 * :func:`open_regular_for_update` does the same for a file kept open for writing (the buffer
   directory's lock files), and never follows a symlink.
 """
@@ -16,14 +17,16 @@ Every reader of a file that a user or another process chose goes through this mo
 from __future__ import annotations
 
 import errno
+import json
 import os
 import stat
 from pathlib import Path
+from typing import Any
 
 from ros_jackal_ext.errors import ConfigError, RosJackalExtError
 
 __all__ = ["NotRegularFileError", "file_kind", "open_regular", "open_regular_for_update",
-           "read_regular_bytes", "require_regular_file"]
+           "read_json", "read_regular_bytes", "require_regular_file"]
 
 
 class NotRegularFileError(OSError):
@@ -139,3 +142,29 @@ def read_regular_bytes(path: str | Path, *, limit: int | None = None,
             msg = f"{path}: expected at most {limit} bytes, got more (it grew while read)"
             raise OSError(errno.EFBIG, msg)
         return data
+
+
+def read_json(path: str | Path, *, limit: int, no_follow: bool = False,
+              error: type[RosJackalExtError] = ConfigError) -> Any:
+    """The JSON value of a regular file of at most ``limit`` bytes (:func:`read_regular_bytes`).
+
+    Raises:
+        FileNotFoundError: no such file (each caller has its own answer: an error, a default).
+        RosJackalExtError: ``error`` naming the file: not a regular file, too large, unreadable,
+            not UTF-8 or not JSON.
+    """
+    try:
+        return json.loads(read_regular_bytes(path, limit=limit, no_follow=no_follow
+                                             ).decode("utf-8"))
+    except FileNotFoundError:
+        raise
+    except NotRegularFileError as err:
+        raise error(str(err).removeprefix(f"{path}: "), where=path) from err
+    except OSError as err:
+        if err.errno == errno.EFBIG and err.strerror:  # read_regular_bytes' limit
+            raise error(err.strerror.removeprefix(f"{path}: "), where=path) from err
+        msg = f"expected a JSON file, got {err}"
+        raise error(msg, where=path) from err
+    except (UnicodeDecodeError, json.JSONDecodeError) as err:
+        msg = f"expected a JSON file, got {err}"
+        raise error(msg, where=path) from err

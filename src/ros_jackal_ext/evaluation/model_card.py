@@ -63,6 +63,7 @@ from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.evaluate import EvalSettings, evaluate
 from ros_jackal_ext.evaluation.machine import cpu_name
 from ros_jackal_ext.evaluation.statistics import wilson_interval
+from ros_jackal_ext.files import read_json
 from ros_jackal_ext.paths import MODEL_SUFFIX, is_model_name, models_dir, package_root
 from ros_jackal_ext.rl_algos.serialize import META_KEY, load_policy
 from ros_jackal_ext.training.checkpoints import latest_checkpoint
@@ -310,14 +311,16 @@ def training_facts(logdir: str | Path, config: str | Path, *, seed: int | None =
                          thresholds=thresholds)
 
 
+MAX_RUN_JSON_BYTES = 16 << 20
+"""progress.json and state.json are kilobytes; a run's folder may be shared, so bound them."""
+
+
 def _read_json(path: Path) -> dict[str, Any]:
+    """A run's JSON object (progress.json, a checkpoint's state.json): a regular file only."""
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        data = read_json(path, limit=MAX_RUN_JSON_BYTES)
     except FileNotFoundError as err:
         msg = "file not found"
-        raise ConfigError(msg, where=path) from err
-    except json.JSONDecodeError as err:
-        msg = f"expected JSON, got {err}"
         raise ConfigError(msg, where=path) from err
     if not isinstance(data, dict):
         msg = f"expected a JSON object, got {type(data).__name__}"

@@ -43,7 +43,7 @@ from safetensors.torch import load as load_safetensors  # bytes -> tensors, neve
 
 from ros_jackal_ext.atomic import atomic_write_bytes, atomic_write_text, is_temporary
 from ros_jackal_ext.errors import BufferError
-from ros_jackal_ext.files import NotRegularFileError, file_kind, read_regular_bytes
+from ros_jackal_ext.files import NotRegularFileError, file_kind, read_json, read_regular_bytes
 from ros_jackal_ext.training.episode_file import safetensors_header
 
 __all__ = ["PUBLISHED_ACTOR_FORMAT", "BufferDir", "PublishedActor", "retry_when_disk_full",
@@ -80,16 +80,7 @@ def _read_json(path: Path) -> Any:
         FileNotFoundError: no such file.
         BufferError: the path is not a regular file, or its content is not JSON.
     """
-    try:
-        data = read_regular_bytes(path, limit=JSON_LIMIT, no_follow=True)
-        return json.loads(data.decode("utf-8"))
-    except FileNotFoundError:
-        raise
-    except NotRegularFileError as err:
-        raise BufferError(str(err).removeprefix(f"{path}: "), where=path) from err
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        msg = f"expected a JSON file, got {err}"
-        raise BufferError(msg, where=path) from err
+    return read_json(path, limit=JSON_LIMIT, no_follow=True, error=BufferError)
 
 
 def _read_json_or(path: Path, default: Any, what: str) -> Any:
