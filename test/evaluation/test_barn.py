@@ -7,6 +7,7 @@ one ``shared`` test runs two of the challenge's own worlds.
 import json
 import math
 import os
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -465,6 +466,70 @@ def test_resume_of_a_journal_written_before_the_typed_entries(tmp_path, tiny_pol
     assert kept[1:3] == old_lines
     assert [(e["world_idx"], e["run"]) for e in journal_runs(out)] == [(0, 0), (0, 1),
                                                                         (1, 0), (1, 1)]
+
+
+def _sorted_journal(out):
+    header, *runs = (out / JOURNAL).read_text().splitlines()
+    return header, sorted(runs, key=lambda line: (json.loads(line)["world_idx"],
+                                                  json.loads(line)["run"]))
+
+
+def _same_results(out, reference):
+    for file in ("results.csv", "summary.json"):
+        assert (out / file).read_bytes() == (reference / file).read_bytes(), file
+    assert _sorted_journal(out) == _sorted_journal(reference)
+
+
+def test_jobs_2_writes_what_jobs_1_writes_and_records_one_bag_per_run(tmp_path, tiny_policy):
+    """--jobs 2: the same results.csv, summary.json and journal entries as --jobs 1 (only the
+    journal's order may differ); each worker records the bags of its own runs."""
+    folder = barn_folder(tmp_path / "b", ids=(0, 1))
+    for name, jobs in (("one", 1), ("two", 2)):
+        run_barn(BarnSettings(str(tiny_policy), folder, tmp_path / name, runs=2, seed=5,
+                              jobs=jobs, record_bags=tmp_path / f"bags_{name}"),
+                 log=lambda _: None)
+    _same_results(tmp_path / "two", tmp_path / "one")
+    assert sorted(f.name for f in (tmp_path / "bags_two").iterdir()) == [
+        f"world_{i}-run{k}.bag" for i in (0, 1) for k in (0, 1)]
+
+
+@pytest.mark.slow  # three sweeps, two with two workers each: 10-16 s on 2 cores
+def test_a_killed_jobs_2_sweep_resumes_to_what_jobs_1_writes(tmp_path, tiny_policy):
+    folder = barn_folder(tmp_path / "b", ids=(0, 1, 2))
+    settings = BarnSettings(str(tiny_policy), folder, tmp_path / "killed", runs=2, seed=5, jobs=2)
+    run_barn(replace(settings, out=tmp_path / "one", jobs=1), log=lambda _: None)
+    seen = []
+
+    def kill_after_two(line):
+        seen.append(line)
+        if len(seen) == 2:
+            raise SweepKilledError(line)
+
+    with pytest.raises(SweepKilledError):
+        run_barn(settings, log=kill_after_two)
+    assert len(journal_runs(tmp_path / "killed")) == 2
+    assert not (tmp_path / "killed" / "results.csv").exists()
+    lines = []
+    run_barn(replace(settings, resume=True), log=lines.append)
+    assert lines[0] == f"resuming: 2 runs in {tmp_path / 'killed' / JOURNAL}, 4 to go"
+    assert len(lines) == 5
+    _same_results(tmp_path / "killed", tmp_path / "one")
+
+
+@pytest.mark.parametrize(("extra", "expected"), [
+    (["--jobs", "0"], "--jobs: expected an integer >= 1, got 0"),
+    (["--jobs", "2", "--backend", "ros"], "--jobs: expected 1 with --backend ros"),
+])
+def test_bad_jobs_on_the_command_line_are_one_line(tmp_path, tiny_policy, capsys, extra,
+                                                   expected):
+    folder = barn_folder(tmp_path / "b")
+    code = main(["barn", "--model", str(tiny_policy), "--worlds", str(folder), *extra,
+                 "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.count("\n") == 1
+    assert expected in err
+    assert not (tmp_path / "out").exists()
 
 
 def test_result_directory_columns_summary_and_compare(tmp_path, tiny_policy, capsys):

@@ -49,6 +49,7 @@ import os
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, replace
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -79,8 +80,9 @@ from ros_jackal_ext.evaluation.score import (
     preset,
 )
 from ros_jackal_ext.evaluation.statistics import wilson_interval
+from ros_jackal_ext.evaluation.sweep import check_jobs, run_jobs
 from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
-from ros_jackal_ext.navigation.dwa import driver_sha256, load_driver
+from ros_jackal_ext.navigation.dwa import Driver, driver_sha256, load_driver
 from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
 from ros_jackal_ext.sim.sdf import load_world, save_world
 
@@ -521,6 +523,8 @@ class BarnSettings:
     """One of :data:`SUITES`."""
     plugins: Path | None = None
     """``--plugins``: DynaBARN's plugin folder (only with that suite)."""
+    jobs: int = 1
+    """``--jobs``: worker processes the runs are spread over (results do not depend on it)."""
 
 
 def suite_plugins(settings: BarnSettings) -> Path | None:
@@ -787,8 +791,53 @@ def barn_score() -> ScoreConfig:
     return from_dict(ScoreConfig, fields, where="barn")
 
 
+class _BarnDriver:
+    """What drives a sweep's runs in one process: backend, env and stack, built once."""
+
+    def __init__(self, settings: BarnSettings, policy: Driver | None = None) -> None:
+        self.settings = settings
+        policy = load_driver(settings.model) if policy is None else policy
+        planner, recovery = planner_mode(settings.planner, settings.lookahead, "barn")
+        # DynaBARN: the plugins move the worlds' cylinders, as actors, in either backend
+        self.backend = driver_backend(settings.backend, policy.time_step, suite_plugins(settings))
+        self.score = barn_score()
+        self.env, self.tap = make_eval_env(self.backend, self.score, policy.time_step,
+                                           success_radius=SUCCESS_RADIUS_M)
+        self.stack = NavigationStack(policy, self.env.config, planner, recovery)
+
+    def run(self, job: tuple[BarnWorld, int]) -> BarnEntry:
+        """Run ``run`` of world ``w`` (its jittered start, its seed), bag and all."""
+        w, run = job
+        settings = self.settings
+        start = start_pose(settings.seed, w.idx, run, settings.runs, w.start)
+        recorder = None
+        if settings.record_bags is not None:
+            recorder = BagRecorder(bag_name(settings.record_bags, _test_path(w), run),
+                                   meta={"preset": ROW_PRESET, "model": str(settings.model),
+                                         "planner": settings.planner})
+            recorder.open()
+        try:
+            record = run_path(self.env, self.tap, self.stack, _test_path(w, start), run,
+                              self.score, seed=settings.seed + run,
+                              success_radius=SUCCESS_RADIUS_M, recorder=recorder,
+                              clock_s=CLOCK_START_S, until=ProtocolClock(w.goal))
+        finally:
+            if recorder is not None:
+                recorder.close()
+        return BarnEntry.from_record(w.idx, run, start, record)
+
+    def close(self) -> None:
+        """Close the env and the backend."""
+        self.env.close()
+        self.backend.close()
+
+
 def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict[str, Any]:
     """Run the sweep (resuming if asked) and write OUT; returns summary.json's content.
+
+    With ``settings.jobs`` > 1 the runs are spread over that many worker processes
+    (:mod:`~ros_jackal_ext.evaluation.sweep`): the journal takes them as they finish, the
+    result files are the same as with one.
 
     Raises:
         ConfigError: bad ids, files, settings or a mismatching --resume (named), before any run.
@@ -796,7 +845,8 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
     if settings.runs < 1:
         msg = f"expected an integer >= 1, got {settings.runs}"
         raise ConfigError(msg, where="barn", field="--runs")
-    planner, recovery = planner_mode(settings.planner, settings.lookahead, "barn")
+    check_jobs(settings.jobs, settings.backend, "barn")
+    planner_mode(settings.planner, settings.lookahead, "barn")
     plugins = suite_plugins(settings)
     ids = parse_ids(settings.ids) if settings.ids is not None else None
     worlds = load_barn_worlds(settings.worlds, ids, plugins)
@@ -814,40 +864,15 @@ def run_barn(settings: BarnSettings, log: Callable[[str], None] = print) -> dict
                     raise ConfigError(msg, where=file, field="--record-bags")
     if done:
         log(f"resuming: {len(done)} runs in {journal}, {len(todo)} to go")
-    if todo:
-        # DynaBARN: the plugins move the worlds' cylinders, as actors, in either backend
-        backend = driver_backend(settings.backend, policy.time_step, plugins)
-        score = barn_score()
-        env, tap = make_eval_env(backend, score, policy.time_step,
-                                 success_radius=SUCCESS_RADIUS_M)
-        stack = NavigationStack(policy, env.config, planner, recovery)
-        try:
-            for w, run in todo:
-                start = start_pose(settings.seed, w.idx, run, settings.runs, w.start)
-                recorder = None
-                if settings.record_bags is not None:
-                    recorder = BagRecorder(bag_name(settings.record_bags, _test_path(w), run),
-                                           meta={"preset": ROW_PRESET,
-                                                 "model": str(settings.model),
-                                                 "planner": settings.planner})
-                    recorder.open()
-                try:
-                    record = run_path(env, tap, stack, _test_path(w, start), run, score,
-                                      seed=settings.seed + run, success_radius=SUCCESS_RADIUS_M,
-                                      recorder=recorder, clock_s=CLOCK_START_S,
-                                      until=ProtocolClock(w.goal))
-                finally:
-                    if recorder is not None:
-                        recorder.close()
-                entry = BarnEntry.from_record(w.idx, run, start, record)
-                _append(journal, entry)
-                done[(w.idx, run)] = entry
-                outcome = entry.record(w)[1]
-                log(f"{w.name} run {run}: {outcome.status}, time {outcome.time:.2f} s, "
-                    f"metric {outcome.metric:.4f}")
-        finally:
-            env.close()
-            backend.close()
+    make: Callable[[], _BarnDriver] = (partial(_BarnDriver, settings) if settings.jobs > 1
+                                       else partial(_BarnDriver, settings, policy))
+    with contextlib.closing(run_jobs(todo, make, settings.jobs)) as results:  # a kill stops it
+        for (w, run), entry in results:
+            _append(journal, entry)
+            done[(w.idx, run)] = entry
+            outcome = entry.record(w)[1]
+            log(f"{w.name} run {run}: {outcome.status}, time {outcome.time:.2f} s, "
+                f"metric {outcome.metric:.4f}")
     return _write(settings, worlds, done)
 
 

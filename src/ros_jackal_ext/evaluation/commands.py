@@ -357,6 +357,9 @@ def _add_barn_parser(subparsers: Any) -> None:
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted sweep in --out (same settings)")
     p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
+    p.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="worker processes the runs are spread over (default 1; the same "
+                        "results; sim backend only)")
     p.add_argument("--label", default="", help="name of this result set in compare")
     p.add_argument("--out", type=Path, required=True, help="result directory")
     p.set_defaults(func=_barn)
@@ -370,7 +373,7 @@ def _barn(args: argparse.Namespace) -> int:
     summary = run_barn(BarnSettings(args.model, args.worlds, args.out, args.ids, args.runs,
                                     args.seed, args.planner, args.record_bags, args.resume,
                                     args.backend, args.label, args.lookahead, args.suite,
-                                    args.plugins))
+                                    args.plugins, args.jobs))
     print(report_line(summary))
     low, high = summary["success_ci95"]
     print(f"success 95 % CI {low:.3f}-{high:.3f} over {summary['runs']} runs -> {args.out}/"
