@@ -12,6 +12,8 @@ import anything without saying why (``# deferred: <reason>``).
 from __future__ import annotations
 
 import ast
+import importlib.machinery
+import importlib.util
 import re
 import subprocess
 import sys
@@ -23,36 +25,23 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "src" / "ros_jackal_ext"
 DOC = ROOT / "docs" / "architecture.md"
 
-BASE = {"errors", "config", "atomic", "files", "paths", "ros_names", "processes"}
+
+def _load_layers():
+    """scripts/draw_layers, whose reading of the imports the picture and these rules share."""
+    loader = importlib.machinery.SourceFileLoader("draw_layers", str(ROOT / "scripts/draw_layers"))
+    spec = importlib.util.spec_from_loader("draw_layers", loader)
+    assert spec is not None
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
+LAYERS = _load_layers()
+_modules = LAYERS.module_files
+_imported = LAYERS.imported
+_imports = LAYERS.package_imports
+BASE = set(LAYERS.BASE)
 """Top-level modules every layer may use: they import nothing but each other."""
-
-
-def _modules() -> dict[str, Path]:
-    """'sim.lidar' -> its file, for every module of the package."""
-    out = {}
-    for file in sorted(PACKAGE.rglob("*.py")):
-        parts = file.relative_to(PACKAGE).with_suffix("").parts
-        out[".".join(parts)] = file
-    return out
-
-
-def _imported(file: Path) -> set[str]:
-    """Every module name ``file`` imports (``from a import b`` gives a and a.b)."""
-    tree = ast.parse(file.read_text(encoding="utf-8"), filename=str(file))
-    found: set[str] = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            found.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
-            found.add(node.module)
-            found.update(f"{node.module}.{alias.name}" for alias in node.names)
-    return found
-
-
-def _imports(file: Path) -> set[str]:
-    """The ros_jackal_ext modules ``file`` imports, as 'sim.lidar' (package prefix dropped)."""
-    return {n.removeprefix("ros_jackal_ext.") for n in _imported(file)
-            if n.startswith("ros_jackal_ext.")}
 
 
 def _third_party(file: Path) -> set[str]:
@@ -72,6 +61,13 @@ def _violations(areas: set[str], allowed: set[str]) -> list[str]:
     return sorted(f"{module} imports {dep}" for module, deps in GRAPH.items()
                   if _area(module) in areas for dep in deps
                   if _area(dep) not in allowed | areas)
+
+
+def test_every_area_uses_only_the_rows_below_it_in_the_picture():
+    """docs/images/architecture.png's rows (scripts/draw_layers): no arrow points up or sideways."""
+    edges = LAYERS.area_edges(MODULES)
+    rows = LAYERS.depths({LAYERS.area(m) for m in MODULES}, edges)
+    assert sorted(f"{a} -> {b}" for a, b in edges if rows[a] <= rows[b]) == []
 
 
 def test_sim_imports_only_itself_and_the_base_modules():

@@ -17,10 +17,14 @@ def _run(*argv: str) -> subprocess.CompletedProcess[str]:
 
 
 def test_ruff_passes():
-    done = _run("ruff", "check", "src", "test", "bench", "scripts/make_results")
+    done = _run("ruff", "check", "src", "test", "bench", "scripts/make_results",
+                "scripts/draw_layers")
     assert done.returncode == 0, done.stdout + done.stderr
 
 
 def test_mypy_strict_passes():
     done = _run("mypy")  # files and strictness from [tool.mypy]
+    assert done.returncode == 0, done.stdout + done.stderr
+    # a second extension-less script is a second "__main__": checked on its own
+    done = _run("mypy", "scripts/draw_layers")
     assert done.returncode == 0, done.stdout + done.stderr
