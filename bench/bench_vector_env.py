@@ -5,8 +5,9 @@ scored) of ``gym.make_vec(..., vectorization_mode="vector_entry_point")`` at N r
 ``SyncVectorEnv`` over N single envs and of one single env alone, in the 16 training worlds
 (randomized task, seeded uniform random actions, autoresets included), static and with moving
 obstacles, after every env has visited every world (each parses a world on first use). The
-LiDAR share is the time of one batched scan of all N robots (``cast_many``,
-timed on its own at the robots' poses after the run) times the steps, over the run's time.
+LiDAR share is the time of one batched scan of all N robots (``cast_many`` to the vector env's
+reach, timed on its own at the robots' poses after the run) times the steps, over the run's
+time.
 Issue 28's goal: at N = 64 on 2 cores, >= 5x SyncVectorEnv and >= 3x the single env.
 
     .venv/bin/python bench/bench_vector_env.py [--sizes 1 16 64 256] [--moving 8]
@@ -96,7 +97,7 @@ def _scan_seconds(vec: MotionControlContinuousLaserVector) -> float:
 
     def scan() -> None:
         cast_many(lists["states"], active, lidar.mount_x, lidar.mount_y, lidar.angle_min,
-                  lidar.angle_increment, lidar.range_min, lidar.range_max, lists["seen_boxes"],
+                  lidar.angle_increment, lidar.range_min, batch.reach, lists["seen_boxes"],
                   lists["seen_cylinders"], batch._beam_cos, batch._beam_sin, batch._ranges,
                   batch.scans)
 

@@ -134,6 +134,32 @@ def test_batch_scans_are_the_laser_clipped_at_its_reach() -> None:
     assert np.all(obs[0] == 7.0)  # an inactive robot's row is left alone
 
 
+def test_the_serial_and_the_parallel_kernel_step_alike() -> None:
+    """The batch picks either kernel by its recent times: both must give the same results."""
+    outputs = []
+    for mode in (0, 1):
+        sims = [Simulator.from_file(world) for world in ("world_3", "world_7", "world_3")]
+        for k, sim in enumerate(sims):
+            sim.set_pose(Pose2D(-1.0 + k, 4.0, 0.5 * k))
+        batch = SimulatorBatch(3, sims[0].lidar, reach=5.1, clip=5.0)
+        batch._choose = lambda mode=mode: mode  # type: ignore[method-assign]
+        for k, sim in enumerate(sims):
+            batch.bind(k, sim)
+        rows = []
+        for step in range(40):
+            batch.step(np.array([2.0, 1.5, -1.0]), np.array([0.5 * (step % 3), -1.0, 3.0]), 0.2,
+                       np.array([True, step % 2 == 0, True]))
+            rows.append((batch.poses.copy(), batch.scans.copy(), batch.scaled.copy(),
+                         batch.collided.copy(), batch.new_contacts.copy()))
+        outputs.append((rows, [sim.collision_count for sim in sims]))
+    (ours, counts), (theirs, their_counts) = outputs
+    assert counts == their_counts
+    assert sum(counts) > 0  # contacts were compared too
+    for a, b in zip(ours, theirs, strict=True):
+        for x, y in zip(a, b, strict=True):
+            assert np.array_equal(x, y)
+
+
 @pytest.mark.parametrize(("kwargs", "field"), [
     ({"reach": 0.05}, "reach"),
     ({"clip": 0.0}, "clip"),

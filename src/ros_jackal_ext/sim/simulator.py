@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -42,8 +43,10 @@ from ros_jackal_ext.sim.kinematics import JackalConfig, arc, limit_command, num_
 from ros_jackal_ext.sim.lidar import LidarConfig, cast, scan_robot, sensor_pose
 from ros_jackal_ext.sim.sdf import load_world
 
-__all__ = ["Simulator", "SimulatorBatch", "StepInfo", "step_many"]
+__all__ = ["Simulator", "SimulatorBatch", "StepInfo", "step_many", "step_serial"]
 
+_PROBE = 64
+"""SimulatorBatch times its other kernel every this many steps (:meth:`SimulatorBatch._choose`)."""
 _BISECTIONS = 18
 """Contact search depth: a 0.02 m sub-step move is located to 0.02 / 2**18 < 1e-7 m."""
 
@@ -272,12 +275,13 @@ class SimulatorBatch:
     """N simulators, one per robot, stepped and scanned together: the vector env's robots.
 
     :meth:`step` is, for every robot, ``sim.step(v, w, dt)`` then ``sim.scan()``, bit for bit
-    (the scan clipped at ``reach``), with the work of all robots in one numba call spread over
-    the cores (:func:`step_many`): each static robot's collision-checked motion
-    (:func:`advance`) and every robot's scan (:func:`~ros_jackal_ext.sim.lidar.scan_robot`),
-    its pose into :attr:`poses` and, with ``clip``, its scan as the policy sees it into
-    :attr:`scaled`. A robot with moving obstacles advances through its own ``DynamicField``
-    first (one call each: its kernel keeps its state in the field).
+    (the scan clipped at ``reach``), with the work of all robots in one numba call, spread over
+    the cores (:func:`step_many`) or, where that has lately been slower, on the calling thread
+    (:func:`step_serial`): each static robot's collision-checked motion (:func:`advance`) and
+    every robot's scan (:func:`~ros_jackal_ext.sim.lidar.scan_robot`), its pose into
+    :attr:`poses` and, with ``clip``, its scan as the policy sees it into :attr:`scaled`. A
+    robot with moving obstacles advances through its own ``DynamicField`` first (one call
+    each: its kernel keeps its state in the field).
 
     The kernel reads each robot's arrays through numba typed lists, which :meth:`bind` fills:
     bind robot ``i`` after every teleport or scenario change of its simulator (a reset may
@@ -343,6 +347,9 @@ class SimulatorBatch:
         self._n_sub = np.zeros(size, dtype=np.int64)
         self._h = np.zeros(size)
         self._dt = math.nan  # the dt that _n_sub and _h are for
+        self._kernels = (step_many, step_serial)
+        self._calls = [0, 0]  # kernel calls, parallel and serial
+        self._costs = [0.0, 0.0]  # their recent seconds per robot (0: not timed yet)
         self._bound = np.zeros(size, dtype=np.bool_)
         self._static = np.zeros(size, dtype=np.bool_)
         self._min_v = np.zeros(size)  # each bound robot's JackalConfig limits and sub-step
@@ -360,6 +367,28 @@ class SimulatorBatch:
         for name, items in self._lists.items():  # unbound robots: never read by the kernels
             for _ in range(size):
                 items.append(placeholders.get(name, np.zeros((0, 6))))
+
+    def _choose(self) -> int:
+        """The kernel for this step: 0 parallel, 1 serial.
+
+        The faster lately per robot, and every ``_PROBE``-th step the other, to keep its time
+        current. On a quiet machine the parallel kernel wins; where other processes hold the
+        cores, its threads wait to be scheduled at every call and the serial one wins (at
+        N = 64 on a 2-core machine with one core busy, about 5 times faster).
+        """
+        best = 0 if self._costs[0] <= self._costs[1] else 1
+        if self._calls[0] and self._calls[1] and sum(self._calls) % _PROBE == 0:
+            return 1 - best
+        return best
+
+    def _record(self, mode: int, seconds: float) -> None:
+        """Book a kernel call's seconds per robot (the first of each, a compile or load, not)."""
+        calls = self._calls[mode]
+        self._calls[mode] += 1
+        if calls == 1:
+            self._costs[mode] = seconds
+        elif calls > 1:
+            self._costs[mode] += 0.3 * (seconds - self._costs[mode])
 
     @staticmethod
     def batchable(sim: Simulator) -> bool:
@@ -397,7 +426,9 @@ class SimulatorBatch:
         """Step and scan the ``active`` robots (bool (size,)) with (v_cmd, w_cmd) for ``dt`` s.
 
         Fills :attr:`collided`, :attr:`new_contacts`, :attr:`poses` and :attr:`scans` for them.
-        The commands are checked before any robot moves.
+        The commands are checked before any robot moves. The kernel runs the robots over the
+        cores (:func:`step_many`) or one after the other on this thread (:func:`step_serial`,
+        the same results), whichever has lately been faster (:meth:`_choose`).
 
         Raises:
             SimulatorError: an active robot is unbound, or its command or ``dt`` is not finite.
@@ -444,8 +475,14 @@ class SimulatorBatch:
         rest = (self.collided, self.new_contacts, self.poses, laser, lists["seen_boxes"],
                 lists["seen_cylinders"], self._beam_cos, self._beam_sin, self._ranges, self.scans,
                 self._scale, self.scaled)
-        if active.any():
-            step_many(*arrays, active, *rest)
+        count = int(np.count_nonzero(active))
+        if count:
+            mode = self._choose()
+            if not self._calls[1 - mode]:  # compile (or load) the other kernel now, idle
+                self._kernels[1 - mode](*arrays, np.zeros_like(active), *rest)
+            start = time.perf_counter()
+            self._kernels[mode](*arrays, active, *rest)
+            self._record(mode, (time.perf_counter() - start) / count)
         # Simulator._account of the static robots: their clocks, and their contact events
         for i in np.flatnonzero(static).tolist():
             sims[i]._time += dt  # type: ignore[union-attr]  # bound: checked above
@@ -504,38 +541,72 @@ def step_many(states: Any, v_target: np.ndarray, w_target: np.ndarray, n_sub: np
               collided: np.ndarray, new_contacts: np.ndarray, poses: np.ndarray, laser: Any,
               seen_boxes: Any, seen_cylinders: Any, beam_cos: np.ndarray, beam_sin: np.ndarray,
               ranges: np.ndarray, scans: np.ndarray, scale: Any, scaled: np.ndarray) -> None:
-    """:class:`SimulatorBatch`'s step of every active robot ``i``, the robots over the cores.
+    """:class:`SimulatorBatch`'s step: :func:`_step_robot` for every active robot ``i``.
 
-    Robot ``i``'s arrays are item ``i`` of the typed lists. A ``static`` robot first moves by
-    :func:`advance` (into ``collided[i]`` and ``new_contacts[i]``); then every active robot's
-    pose goes to ``poses[i]`` and its scan (:func:`~ros_jackal_ext.sim.lidar.scan_robot`, with
-    ``laser`` = (mount_x, mount_y, angle_min, angle_increment, range_min, range_max)) to
-    ``scans[i]``, and with ``scale`` = (clip, 2 / clip) as float32 (clip > 0) to
-    ``scaled[i, :beams]`` as ``envs.observation.scale_scans`` does: fmin with the clip, max
-    with 0, times 2 / clip, minus 1, each in float32. One parallel call: its start-up costs
-    ~0.1 ms on a loaded 2-core host.
+    The robots are spread over the cores: one parallel call, whose start-up costs ~40 us on an
+    idle 2-core host and far more where other processes hold the cores.
     """
-    mount_x, mount_y, angle_min, inc, range_min, range_max = laser
-    clip, gain = scale
-    one, zero = np.float32(1.0), np.float32(0.0)
     for k in prange(active.shape[0]):
         i = np.int64(k)  # prange counts in uint64, which typed lists take only with a warning
-        if not active[i]:
-            continue
-        state = states[i]
-        if static[i]:
-            hit, new = advance(state, v_target[i], w_target[i], n_sub[i], h[i], params[i],
-                               boxes[i], box_radii[i], cylinders[i], box_ids[i], cyl_ids[i])
-            collided[i], new_contacts[i] = hit, new
-        poses[i, 0], poses[i, 1], poses[i, 2] = state[0], state[1], state[2]
-        scan_robot(state, mount_x, mount_y, angle_min, inc, range_min, range_max,
-                   seen_boxes[i], seen_cylinders[i], beam_cos, beam_sin, ranges[i], scans[i])
-        if clip > zero:
-            for j in range(scans.shape[1]):
-                r = scans[i, j]
-                b = r if r < clip else clip  # np.fmin: NaN and +inf read as the clip
-                b = b if b > zero else zero  # np.maximum with 0 (its -0.0 ends as -1 too)
-                scaled[i, j] = b * gain - one
+        if active[i]:
+            _step_robot(i, states, v_target, w_target, n_sub, h, params, boxes, box_radii,
+                        cylinders, box_ids, cyl_ids, static, collided, new_contacts, poses,
+                        laser, seen_boxes, seen_cylinders, beam_cos, beam_sin, ranges, scans,
+                        scale, scaled)
+
+
+@njit(cache=True)
+def step_serial(states: Any, v_target: np.ndarray, w_target: np.ndarray, n_sub: np.ndarray,
+                h: np.ndarray, params: Any, boxes: Any, box_radii: Any, cylinders: Any,
+                box_ids: Any, cyl_ids: Any, static: np.ndarray, active: np.ndarray,
+                collided: np.ndarray, new_contacts: np.ndarray, poses: np.ndarray, laser: Any,
+                seen_boxes: Any, seen_cylinders: Any, beam_cos: np.ndarray,
+                beam_sin: np.ndarray, ranges: np.ndarray, scans: np.ndarray, scale: Any,
+                scaled: np.ndarray) -> None:
+    """:func:`step_many` on the calling thread, one robot after the other (the same results)."""
+    for i in range(active.shape[0]):
+        if active[i]:
+            _step_robot(i, states, v_target, w_target, n_sub, h, params, boxes, box_radii,
+                        cylinders, box_ids, cyl_ids, static, collided, new_contacts, poses,
+                        laser, seen_boxes, seen_cylinders, beam_cos, beam_sin, ranges, scans,
+                        scale, scaled)
+
+
+@njit(cache=True)
+def _step_robot(i: int | np.int64, states: Any, v_target: np.ndarray, w_target: np.ndarray,
+                n_sub: np.ndarray, h: np.ndarray, params: Any, boxes: Any, box_radii: Any,
+                cylinders: Any, box_ids: Any, cyl_ids: Any, static: np.ndarray,
+                collided: np.ndarray, new_contacts: np.ndarray, poses: np.ndarray, laser: Any,
+                seen_boxes: Any, seen_cylinders: Any, beam_cos: np.ndarray,
+                beam_sin: np.ndarray, ranges: np.ndarray, scans: np.ndarray, scale: Any,
+                scaled: np.ndarray) -> None:
+    """Robot ``i`` of a batch step; its arrays are item ``i`` of the typed lists.
+
+    A ``static`` robot first moves by :func:`advance` (into ``collided[i]`` and
+    ``new_contacts[i]``); then its pose goes to ``poses[i]`` and its scan
+    (:func:`~ros_jackal_ext.sim.lidar.scan_robot`, with ``laser`` = (mount_x, mount_y,
+    angle_min, angle_increment, range_min, range_max)) to ``scans[i]``, and with ``scale`` =
+    (clip, 2 / clip) as float32 (clip > 0) to ``scaled[i, :beams]`` as
+    ``envs.observation.scale_scans`` computes it: fmin with the clip, max with 0, times 2 / clip,
+    minus 1, each in float32.
+    """
+    state = states[i]
+    if static[i]:
+        hit, new = advance(state, v_target[i], w_target[i], n_sub[i], h[i], params[i],
+                           boxes[i], box_radii[i], cylinders[i], box_ids[i], cyl_ids[i])
+        collided[i], new_contacts[i] = hit, new
+    poses[i, 0], poses[i, 1], poses[i, 2] = state[0], state[1], state[2]
+    mount_x, mount_y, angle_min, inc, range_min, range_max = laser
+    scan_robot(state, mount_x, mount_y, angle_min, inc, range_min, range_max, seen_boxes[i],
+               seen_cylinders[i], beam_cos, beam_sin, ranges[i], scans[i])
+    clip, gain = scale
+    one, zero = np.float32(1.0), np.float32(0.0)
+    if clip > zero:
+        for j in range(scans.shape[1]):
+            r = scans[i, j]
+            b = r if r < clip else clip  # np.fmin: NaN and +inf read as the clip
+            b = b if b > zero else zero  # np.maximum with 0 (its -0.0 ends as -1 too)
+            scaled[i, j] = b * gain - one
 
 
 @njit(cache=True)
