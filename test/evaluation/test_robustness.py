@@ -202,3 +202,22 @@ def test_the_planner_and_its_local_goal_use_the_drifting_odometry():
         assert replans >= 2
     finally:
         env.close()
+
+
+@pytest.mark.slow  # two sweeps of 8 cells, figures and all: 24 s on 2 cores
+def test_robustness_jobs_2_writes_what_jobs_1_writes(tmp_path, open_paths, goto_policy,
+                                                     tiny_policy, capsys):
+    """--jobs 2: every file as --jobs 1, the progress lines in the same cell order."""
+    progress = {}
+    for jobs in ("1", "2"):
+        assert main(["robustness", "--model", str(goto_policy), "--model", str(tiny_policy),
+                     "--paths", str(open_paths), "--levels", "lidar.dropout=0.5",
+                     "--presets", "realistic", "--runs", "2", "--jobs", jobs,
+                     "--out", str(tmp_path / jobs)]) == 0
+        progress[jobs] = [re.sub(r" \d+ s\]", " s]", line)
+                          for line in capsys.readouterr().err.splitlines()]
+    assert progress["2"] == progress["1"]
+    assert len(progress["1"]) == 8  # 2 models x (dropout 0, 0.5, preset none, realistic)
+    for name in ("robustness.csv", "runs.csv", "robustness.md",
+                 "preset_realistic/goto/results.csv"):
+        assert (tmp_path / "2" / name).read_bytes() == (tmp_path / "1" / name).read_bytes()

@@ -136,3 +136,30 @@ def test_evaluate_hands_a_standing_policy_to_the_recovery(tmp_path, still_policy
     meta = json.loads((tmp_path / "rec" / "meta.json").read_text())
     assert (meta["planner"], meta["label"], meta["lookahead"]) == ("recovery", "with recovery",
                                                                   1.0)
+
+
+@pytest.mark.parametrize("perturb", [(), ("realistic",)])
+def test_jobs_2_writes_what_jobs_1_writes(tmp_path, tiny_policy, perturb):
+    """evaluate --jobs 2: the same records and result files, the perturbed runs included."""
+    paths = tmp_path / "paths.yaml"
+    paths.write_text(PATHS)
+    records = {}
+    for jobs in (1, 2):
+        records[jobs] = evaluate(EvalSettings(tiny_policy, paths, tmp_path / f"j{jobs}", runs=2,
+                                              seed=3, perturb=perturb, jobs=jobs))
+    assert [(r.path.name, r.run) for r in records[2]] == [("a", 0), ("a", 1), ("b", 0), ("b", 1)]
+    for name in ("results.csv", "results.md", "meta.json"):
+        assert (tmp_path / "j2" / name).read_bytes() == (tmp_path / "j1" / name).read_bytes()
+
+
+def test_jobs_must_be_one_with_bags_and_at_least_one(tmp_path, tiny_policy):
+    from ros_jackal_ext.errors import ConfigError
+
+    paths = tmp_path / "paths.yaml"
+    paths.write_text(PATHS)
+    with pytest.raises(ConfigError, match=r"^evaluate: --jobs: expected 1 with --record-bags"):
+        evaluate(EvalSettings(tiny_policy, paths, tmp_path / "a", record_bags=tmp_path / "bags",
+                              jobs=2))
+    with pytest.raises(ConfigError, match=r"^evaluate: --jobs: expected an integer >= 1, got 0"):
+        evaluate(EvalSettings(tiny_policy, paths, tmp_path / "a", jobs=0))
+    assert not (tmp_path / "a").exists()

@@ -55,6 +55,9 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")
     p.add_argument("--record-bags", type=Path, default=None, help="write one ROS 1 bag per run")
     p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
+    p.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="worker processes the runs are spread over (default 1; the same "
+                        "results; sim backend only, no --record-bags)")
     p.add_argument("--label", default="", help="name of this result set in compare")
     p.add_argument("--perturb", nargs="+", default=[], metavar="PRESET|KEY=VALUE",
                    help="sim-to-real imperfections: a preset (none, mild, realistic, harsh) "
@@ -145,7 +148,8 @@ def _evaluate(args: argparse.Namespace) -> int:
     claim_result_dir(args.out, force=args.force, command="evaluate")
     records = evaluate(EvalSettings(args.model, args.paths, args.out, args.planner, args.preset,
                                     args.runs, args.seed, args.record_bags, args.backend,
-                                    args.label, args.lookahead, tuple(args.perturb)))
+                                    args.label, args.lookahead, tuple(args.perturb),
+                                    args.jobs))
     print(f"{len(records)} runs -> {args.out}/results.csv, results.md, <path>.png")
     return 0
 
@@ -439,6 +443,9 @@ def _add_robustness_parser(subparsers: Any) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of run 0 (run k: seed + k)")
     p.add_argument("--preset", default="thesis", help="score preset: thesis | movebase")
     p.add_argument("--backend", default="sim", choices=("sim", "ros"), help=BACKEND_HELP)
+    p.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="worker processes the runs are spread over (default 1; the same "
+                        "results; sim backend only)")
     p.add_argument("--out", type=Path, required=True, help="output directory (new or empty)")
     p.add_argument("--force", action="store_true", help=FORCE_HELP)
     p.set_defaults(func=_robustness)
@@ -456,7 +463,7 @@ def _robustness(args: argparse.Namespace) -> int:
     settings = RobustnessSettings(
         tuple(args.model), args.paths, args.out, parse_levels(args.levels, args.quick),
         tuple(args.presets), args.runs, args.seed, args.preset, args.backend,
-        progress=lambda line: print(line, file=sys.stderr, flush=True))
+        progress=lambda line: print(line, file=sys.stderr, flush=True), jobs=args.jobs)
     table = robustness(settings)
     print(f"{len(table)} cells -> {args.out}/robustness.csv, robustness.md, robustness.png")
     return 0

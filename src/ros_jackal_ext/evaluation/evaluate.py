@@ -8,9 +8,11 @@ Both build one :class:`~.metrics.RunRecord` per run, measured by the same
 
 from __future__ import annotations
 
+import contextlib
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 from tqdm import tqdm
@@ -30,7 +32,8 @@ from ros_jackal_ext.evaluation.runner import (
     run_path,
 )
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, measure, preset
-from ros_jackal_ext.navigation.dwa import load_driver
+from ros_jackal_ext.evaluation.sweep import check_jobs, run_jobs
+from ros_jackal_ext.navigation.dwa import Driver, load_driver
 from ros_jackal_ext.navigation.stack import NavigationStack, planner_mode
 from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.sim.optimal import VisibilityGraph
@@ -60,6 +63,53 @@ class EvalSettings:
     perturb: tuple[str, ...] = ()
     """``--perturb``: a domain-randomization preset and/or KEY=VALUE pairs
     (sim/randomization.py ``parse_perturbation``); empty: the perfect simulator."""
+    jobs: int = 1
+    """``--jobs``: worker processes the runs are spread over (results do not depend on it)."""
+
+
+class _EvalDriver:
+    """What drives an evaluation's runs in one process: backend, env and stack, built once.
+
+    Its bags share one sim clock: each run's stamps start 1 s after the previous run's end.
+    """
+
+    def __init__(self, settings: EvalSettings, policy: Driver | None = None) -> None:
+        self.settings = settings
+        planner, recovery = planner_mode(settings.planner, settings.lookahead, "evaluate")
+        self.score = preset(settings.preset)
+        perturbation = parse_perturbation(settings.perturb, where="evaluate --perturb")
+        policy = load_driver(settings.model) if policy is None else policy
+        self.backend = driver_backend(settings.backend, policy.time_step)
+        self.env, self.tap = make_eval_env(self.backend, self.score, policy.time_step,
+                                           domain_randomization=perturbation.as_dict() or None)
+        self.stack = NavigationStack(policy, self.env.config, planner, recovery)
+        self.success_radius = EnvConfig().success_radius
+        self.clock = CLOCK_START_S
+
+    def run(self, job: tuple[TestPath, int]) -> RunRecord:
+        """Run ``run`` of ``path`` (seed + run), bag and all."""
+        path, run = job
+        settings = self.settings
+        recorder = None
+        if settings.record_bags is not None:
+            recorder = BagRecorder(bag_name(settings.record_bags, path, run),
+                                   meta={"preset": settings.preset, "model": str(settings.model),
+                                         "planner": settings.planner})
+            recorder.open()
+        try:
+            record = run_path(self.env, self.tap, self.stack, path, run, self.score,
+                              seed=settings.seed + run, success_radius=self.success_radius,
+                              recorder=recorder, clock_s=self.clock)
+        finally:
+            if recorder is not None:
+                recorder.close()
+        self.clock += float(record.samples.times[-1]) + 1.0
+        return record
+
+    def close(self) -> None:
+        """Close the env and the backend (the env does not own a backend it was handed)."""
+        self.env.close()
+        self.backend.close()
 
 
 def evaluate(settings: EvalSettings) -> list[RunRecord]:
@@ -68,7 +118,12 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
     Raises:
         ConfigError: bad model, path file, preset or planner name (named).
     """
-    planner, recovery = planner_mode(settings.planner, settings.lookahead, "evaluate")
+    check_jobs(settings.jobs, settings.backend, "evaluate")
+    if settings.record_bags is not None and settings.jobs > 1:
+        msg = (f"expected 1 with --record-bags (a sweep's bags share one sim clock), "
+               f"got {settings.jobs}")
+        raise ConfigError(msg, where="evaluate", field="--jobs")
+    planner, _ = planner_mode(settings.planner, settings.lookahead, "evaluate")
     score = preset(settings.preset)
     perturbation = parse_perturbation(settings.perturb, where="evaluate --perturb")
     path_set = load_paths(settings.paths)
@@ -80,41 +135,22 @@ def evaluate(settings: EvalSettings) -> list[RunRecord]:
                     msg = "refusing to overwrite an existing bag; choose another directory"
                     raise ConfigError(msg, where=bag, field="--record-bags")
     policy = load_driver(settings.model)
-    backend = driver_backend(settings.backend, policy.time_step)
-    env, tap = make_eval_env(backend, score, policy.time_step,
-                             domain_randomization=perturbation.as_dict() or None)
-    stack = NavigationStack(policy, env.config, planner, recovery)
-    success_radius = EnvConfig().success_radius
-    records: list[RunRecord] = []
-    clock = CLOCK_START_S
+    jobs = [(path, run) for path in path_set.paths for run in range(settings.runs)]
+    make: Callable[[], _EvalDriver] = (partial(_EvalDriver, settings) if settings.jobs > 1
+                                       else partial(_EvalDriver, settings, policy))
+    position = {id(job): k for k, job in enumerate(jobs)}  # run_jobs hands back these tuples
+    done: dict[int, RunRecord] = {}
     # train's bar: one tick per run, on stderr, only where a person watches (a TTY)
-    bar = tqdm(total=len(path_set.paths) * settings.runs, unit="run", desc="evaluate",
-               dynamic_ncols=True, disable=None)
+    bar = tqdm(total=len(jobs), unit="run", desc="evaluate", dynamic_ncols=True, disable=None)
     try:
-        for path in path_set.paths:
-            for run in range(settings.runs):
-                recorder = None
-                if settings.record_bags is not None:
-                    recorder = BagRecorder(bag_name(settings.record_bags, path, run),
-                                           meta={"preset": settings.preset,
-                                                 "model": str(settings.model),
-                                                 "planner": settings.planner})
-                    recorder.open()
-                try:
-                    record = run_path(env, tap, stack, path, run, score,
-                                      seed=settings.seed + run, success_radius=success_radius,
-                                      recorder=recorder, clock_s=clock)
-                finally:
-                    if recorder is not None:
-                        recorder.close()
-                clock += float(record.samples.times[-1]) + 1.0
-                records.append(record)
+        with contextlib.closing(run_jobs(jobs, make, settings.jobs)) as results:
+            for job, record in results:
+                done[position[id(job)]] = record
                 bar.update()
-                bar.set_postfix_str(f"{sum(r.metrics.reached for r in records)} reached")
+                bar.set_postfix_str(f"{sum(r.metrics.reached for r in done.values())} reached")
     finally:
         bar.close()
-        env.close()
-        backend.close()  # the env does not own a backend it was handed (the ROS one's roslaunch)
+    records = [done[key] for key in sorted(done)]  # the path file's order, then the run
     label = settings.label or {"global": "with planner",
                                "recovery": "with recovery"}.get(settings.planner, "policy")
     meta = {"paths": str(Path(settings.paths).resolve()) if Path(settings.paths).is_file()

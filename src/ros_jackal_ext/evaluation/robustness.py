@@ -27,10 +27,12 @@ Output in ``--out``:
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, replace
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -42,13 +44,15 @@ import numpy as np
 
 from ros_jackal_ext.atomic import atomic_savefig, atomic_write_text
 from ros_jackal_ext.envs.env_config import EnvConfig
+from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.evaluation.path_sets import load_paths
 from ros_jackal_ext.evaluation.results import Row, result_row, write_csv, write_result_dir
-from ros_jackal_ext.evaluation.runner import driver_backend, make_eval_env, run_path
+from ros_jackal_ext.evaluation.runner import Tap, driver_backend, make_eval_env, run_path
 from ros_jackal_ext.evaluation.score import RunRecord, preset
 from ros_jackal_ext.evaluation.statistics import wilson_interval
-from ros_jackal_ext.navigation.dwa import load_driver
+from ros_jackal_ext.evaluation.sweep import check_jobs, run_jobs
+from ros_jackal_ext.navigation.dwa import Driver, load_driver
 from ros_jackal_ext.navigation.stack import NavigationStack
 from ros_jackal_ext.sim.randomization import (
     PRESETS,
@@ -103,6 +107,8 @@ class RobustnessSettings:
     backend: str = "sim"
     progress: Callable[[str], None] | None = None
     """Called with one line per finished cell (None: silent)."""
+    jobs: int = 1
+    """``--jobs``: worker processes the runs are spread over (results do not depend on it)."""
 
 
 @dataclass(frozen=True)
@@ -112,8 +118,64 @@ class _Cell:
     randomization: DomainRandomization
 
 
+_Job = tuple[str, int, int, int]
+"""(model label, cell index, path index, run): one run of the sweep."""
+
+
+class _RobustnessDriver:
+    """What drives a sweep's runs in one process: the models, one backend, the env of a cell.
+
+    A cell's env and stack are built when its first run comes and kept while its runs follow
+    (one process gets them in order); every run resets both with its own seed.
+    """
+
+    def __init__(self, settings: RobustnessSettings,
+                 policies: Mapping[str, Driver] | None = None) -> None:
+        self.settings = settings
+        self.cells = _cells(settings)
+        self.score = preset(settings.score_preset)
+        self.paths = load_paths(settings.paths).paths
+        self.policies = policies if policies is not None else {
+            _label(m, settings.models): load_driver(m) for m in settings.models}
+        periods = sorted({p.time_step for p in self.policies.values()})
+        self.backend = driver_backend(settings.backend, periods[0])
+        self.success_radius = EnvConfig().success_radius
+        self.current: tuple[tuple[str, int], MotionControlContinuousLaser, Tap,
+                            NavigationStack] | None = None
+
+    def run(self, job: _Job) -> RunRecord:
+        """One run of a path in a model's cell."""
+        label, k, path, run = job
+        if self.current is None or self.current[0] != (label, k):
+            self._close_env()
+            policy = self.policies[label]
+            env, tap = make_eval_env(
+                self.backend, self.score, policy.time_step,
+                domain_randomization=self.cells[k].randomization.as_dict() or None)
+            self.current = ((label, k), env, tap, NavigationStack(policy, env.config))
+        _, env, tap, stack = self.current
+        return run_path(env, tap, stack, self.paths[path], run, self.score,
+                        seed=self.settings.seed + run, success_radius=self.success_radius)
+
+    def _close_env(self) -> None:
+        if self.current is not None:
+            self.current[1].close()
+            self.current = None
+
+    def close(self) -> None:
+        """Close the cell's env and the backend."""
+        try:
+            self._close_env()
+        finally:
+            self.backend.close()
+
+
 def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     """Run the sweep (module docstring) and write ``settings.out``; returns the CSV rows.
+
+    With ``settings.jobs`` > 1 the runs are spread over worker processes
+    (:mod:`~ros_jackal_ext.evaluation.sweep`); the cells are still summed up, reported and
+    written in their order, so every file is the same as with one.
 
     Raises:
         ConfigError: an unknown parameter, preset or level (named), no model, a bad path file
@@ -125,6 +187,7 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     if settings.runs < 1:
         msg = f"expected an integer >= 1, got {settings.runs}"
         raise ConfigError(msg, where="robustness", field="--runs")
+    check_jobs(settings.jobs, settings.backend, "robustness")
     cells = _cells(settings)
     score = preset(settings.score_preset)
     path_set = load_paths(settings.paths)
@@ -133,51 +196,64 @@ def robustness(settings: RobustnessSettings) -> list[dict[str, str]]:
     if settings.backend == "ros" and len(periods) > 1:  # one sim node, one lock-step period
         msg = f"expected models of one control period with --backend ros, got {periods} s"
         raise ConfigError(msg, where="robustness", field="--model")
-    success_radius = EnvConfig().success_radius
-    backend = driver_backend(settings.backend, periods[0])
     out = Path(settings.out)
+    # every model's cells in order; the perfect level is driven once per model (its first)
+    order = [(label, k) for label in policies for k in range(len(cells))]
+    first_clean = next((k for k, cell in enumerate(cells) if not cell.randomization.enabled),
+                       None)
+    driven = {k for k, cell in enumerate(cells) if cell.randomization.enabled or k == first_clean}
+    jobs: list[_Job] = [(label, k, i, run) for label in policies for k in sorted(driven)
+                        for i in range(len(path_set.paths)) for run in range(settings.runs)]
+    make: Callable[[], _RobustnessDriver] = (
+        partial(_RobustnessDriver, replace(settings, progress=None)) if settings.jobs > 1
+        else partial(_RobustnessDriver, settings, policies))
+    finished: dict[_Job, RunRecord] = {}
     table: list[dict[str, str]] = []
     runs: list[Row] = []
     presets: dict[tuple[str, str], list[RunRecord]] = {}
+    clean: dict[str, tuple[list[RunRecord], list[Row]]] = {}
     started = time.monotonic()
-    try:
-        for label, policy in policies.items():
-            clean: tuple[list[RunRecord], list[Row]] | None = None
-            for k, cell in enumerate(cells):
-                if not cell.randomization.enabled and clean is not None:
-                    records, rows = clean  # the perfect level: driven once per model
-                else:
-                    env, tap = make_eval_env(
-                        backend, score, policy.time_step,
-                        domain_randomization=cell.randomization.as_dict() or None)
-                    stack = NavigationStack(policy, env.config)
-                    try:
-                        records = [run_path(env, tap, stack, path, run, score,
-                                            seed=settings.seed + run,
-                                            success_radius=success_radius)
-                                   for path in path_set.paths for run in range(settings.runs)]
-                    finally:
-                        env.close()
-                    rows = [result_row(r.path, r.run, r.metrics, score, r.episode_return)
-                            for r in records]
-                    if not cell.randomization.enabled:
-                        clean = (records, rows)
-                if cell.parameter == PRESET_PARAMETER:
-                    presets[(cell.level, label)] = records
-                table.append(_summary(label, cell, rows))
-                runs.extend({"model": label, "parameter": cell.parameter, "level": cell.level,
-                             **row} for row in rows)
-                if settings.progress is not None:
-                    last = table[-1]
-                    settings.progress(
-                        f"[{len(table)}/{len(cells) * len(policies)} "
-                        f"{time.monotonic() - started:.0f} s] {label} {cell.parameter}="
-                        f"{cell.level}: success {float(last['success']):.3f} "
-                        f"[{last['ci_lo']}, {last['ci_hi']}], score {last['score_mean']}"
-                        + (" (shared clean runs)" if k and not cell.randomization.enabled
-                           else ""))
-    finally:
-        backend.close()
+
+    def cell_done(label: str, k: int) -> bool:
+        if k not in driven:
+            return label in clean
+        return all((label, k, i, run) in finished for i in range(len(path_set.paths))
+                   for run in range(settings.runs))
+
+    def summarise(label: str, k: int) -> None:
+        cell = cells[k]
+        if k not in driven:
+            records, rows = clean[label]  # the perfect level: driven once per model
+        else:
+            records = [finished.pop((label, k, i, run)) for i in range(len(path_set.paths))
+                       for run in range(settings.runs)]
+            rows = [result_row(r.path, r.run, r.metrics, score, r.episode_return)
+                    for r in records]
+            if not cell.randomization.enabled:
+                clean[label] = (records, rows)
+        if cell.parameter == PRESET_PARAMETER:
+            presets[(cell.level, label)] = records
+        table.append(_summary(label, cell, rows))
+        runs.extend({"model": label, "parameter": cell.parameter, "level": cell.level, **row}
+                    for row in rows)
+        if settings.progress is not None:
+            last = table[-1]
+            settings.progress(
+                f"[{len(table)}/{len(cells) * len(policies)} "
+                f"{time.monotonic() - started:.0f} s] {label} {cell.parameter}="
+                f"{cell.level}: success {float(last['success']):.3f} "
+                f"[{last['ci_lo']}, {last['ci_hi']}], score {last['score_mean']}"
+                + (" (shared clean runs)" if k and not cell.randomization.enabled else ""))
+
+    def drain() -> None:  # the cells in their order, each once all its runs are in
+        while len(table) < len(order) and cell_done(*order[len(table)]):
+            summarise(*order[len(table)])
+
+    with contextlib.closing(run_jobs(jobs, make, settings.jobs)) as results:
+        for job, record in results:
+            finished[job] = record
+            drain()
+    drain()
     out.mkdir(parents=True, exist_ok=True)
     write_csv(out / "robustness.csv", table, COLUMNS)
     write_csv(out / "runs.csv", runs, tuple(runs[0]) if runs else COLUMNS[:3])

@@ -106,6 +106,9 @@ def run_jobs(jobs: Sequence[J], make: Callable[[], Driver[J, R]], workers: int =
              ) -> Generator[tuple[J, R], None, None]:
     """Each job's result, as ``(job, result)``: in order with one worker, else as they finish.
 
+    ``job`` is the very object of ``jobs`` (not a copy back from a worker), so a caller may key
+    on its identity.
+
     ``make`` builds the driver; with ``workers`` > 1 it must pickle (a module-level class or
     function, or a ``functools.partial`` of one, over picklable settings). No more workers are
     started than there are jobs; none for no jobs. Close the generator (``contextlib.closing``)
