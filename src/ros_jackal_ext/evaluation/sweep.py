@@ -23,9 +23,10 @@ import atexit
 import multiprocessing
 from collections.abc import Callable, Generator, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any, Generic, Protocol, TypeVar
 
-from ros_jackal_ext.errors import ConfigError
+from ros_jackal_ext.errors import ConfigError, SimulatorError
 
 __all__ = ["Driver", "check_jobs", "run_jobs"]
 
@@ -97,7 +98,13 @@ class _Pool(Generic[J, R]):
                 finished, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for future in [f for f in pending if f in finished]:  # in submission order
                     job = pending.pop(future)
-                    yield job, future.result()
+                    try:
+                        result = future.result()
+                    except BrokenProcessPool as err:  # killed, out of memory, a crash in C
+                        msg = (f"expected the --jobs workers to run, got one that died ({err}); "
+                               f"the runs finished so far are kept")
+                        raise SimulatorError(msg, where="--jobs") from err
+                    yield job, result
         finally:
             self.executor.shutdown(wait=True, cancel_futures=True)
 
