@@ -16,8 +16,7 @@ from ros_jackal_ext.envs.dynamic_obstacles import (
 )
 from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.sim.dynamic import DynamicObstacle
-from ros_jackal_ext.sim.geometry import Box, Cylinder, World
+from ros_jackal_ext.sim.geometry import Box, Cylinder, DynamicObstacle, World
 from ros_jackal_ext.sim.sdf import save_world
 
 

@@ -18,8 +18,7 @@ from ros_jackal_ext.envs.backends import SimBackend
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import msgs
 from ros_jackal_ext.ros.ros_backend import RosBackend
-from ros_jackal_ext.sim.dynamic import DynamicObstacle
-from ros_jackal_ext.sim.geometry import Box, Pose2D, World
+from ros_jackal_ext.sim.geometry import Box, DynamicObstacle, Pose2D, World
 from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import save_world
 

@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from ros_jackal_ext.errors import WorldError
-from ros_jackal_ext.sim.dynamic import DynamicObstacle, keyframe_position
-from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.dynamic import keyframe_position
+from ros_jackal_ext.sim.geometry import DynamicObstacle, Pose2D, World
 from ros_jackal_ext.sim.lidar import sensor_pose
 from ros_jackal_ext.sim.sdf import load_world
 from ros_jackal_ext.sim.simulator import Simulator

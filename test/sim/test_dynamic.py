@@ -17,8 +17,16 @@ from shapely.geometry import Polygon as ShapelyPolygon
 
 from ros_jackal_ext.errors import ConfigError, SimulatorError
 from ros_jackal_ext.sim.collision import footprint_corners
-from ros_jackal_ext.sim.dynamic import RANDOM_WALK_HOLD_S, DynamicObstacle, ObstacleState
-from ros_jackal_ext.sim.geometry import Bounds, Box, Cylinder, Pose2D, World
+from ros_jackal_ext.sim.dynamic import RANDOM_WALK_HOLD_S
+from ros_jackal_ext.sim.geometry import (
+    Bounds,
+    Box,
+    Cylinder,
+    DynamicObstacle,
+    ObstacleState,
+    Pose2D,
+    World,
+)
 from ros_jackal_ext.sim.lidar import LidarConfig, sensor_pose
 from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.simulator import Simulator

@@ -9,8 +9,7 @@ from pathlib import Path
 import pytest
 
 from ros_jackal_ext.errors import WorldError
-from ros_jackal_ext.sim.dynamic import DynamicObstacle
-from ros_jackal_ext.sim.geometry import Box, Pose2D, World
+from ros_jackal_ext.sim.geometry import Box, DynamicObstacle, Pose2D, World
 from ros_jackal_ext.sim.sdf import load_world, save_world, world_to_sdf
 from ros_jackal_ext.sim.simulator import Simulator
 

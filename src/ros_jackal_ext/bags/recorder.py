@@ -48,8 +48,7 @@ from rosbags.rosbag1 import Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from ros_jackal_ext import ros_names
-from ros_jackal_ext.sim.dynamic import ObstacleState
-from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.geometry import ObstacleState, Pose2D
 from ros_jackal_ext.sim.lidar import LidarConfig
 
 __all__ = ["MODEL_STATES_MSG", "ROBOT_MODEL", "TOPICS", "BagRecorder", "stamp_ns", "typestore"]

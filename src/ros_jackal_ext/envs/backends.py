@@ -23,8 +23,7 @@ import numpy as np
 
 from ros_jackal_ext.errors import ConfigError, SimulatorError
 from ros_jackal_ext.paths import resolve_world
-from ros_jackal_ext.sim.dynamic import ObstacleState
-from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.geometry import ObstacleState, Pose2D, World
 from ros_jackal_ext.sim.imperfections import ImperfectSimulator
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig

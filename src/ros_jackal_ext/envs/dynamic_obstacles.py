@@ -30,8 +30,7 @@ from typing import Any
 import numpy as np
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.sim.dynamic import MOTIONS, DynamicObstacle
-from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.geometry import MOTIONS, DynamicObstacle, Pose2D, World
 
 __all__ = ["KEYS", "RANDOM_WALK_TURN_RATE", "SPAWN_GAP_M", "TOUR_POINTS",
            "DynamicObstaclesSpec", "draw_obstacles", "parse_dynamic_obstacles"]

@@ -18,8 +18,7 @@ from ros_jackal_ext.envs.tasks import RandomTask, fixed_task
 from ros_jackal_ext.errors import ConfigError
 from ros_jackal_ext.paths import worlds_dir
 from ros_jackal_ext.sim.collision import footprint_gap
-from ros_jackal_ext.sim.dynamic import DynamicObstacle
-from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.geometry import DynamicObstacle, Pose2D, World
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
 from ros_jackal_ext.sim.randomization import Imperfections

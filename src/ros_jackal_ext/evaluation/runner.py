@@ -30,8 +30,7 @@ from ros_jackal_ext.envs.motion_control import MotionControlContinuousLaser
 from ros_jackal_ext.evaluation.path_sets import TestPath
 from ros_jackal_ext.evaluation.score import RunRecord, RunSamples, ScoreConfig, measure
 from ros_jackal_ext.navigation.stack import NavigationStack
-from ros_jackal_ext.sim.dynamic import ObstacleState
-from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.geometry import ObstacleState, Pose2D, World
 from ros_jackal_ext.sim.scenario import Scenario
 
 if TYPE_CHECKING:  # rosbags loads only when bags are recorded

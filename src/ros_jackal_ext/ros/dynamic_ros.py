@@ -7,7 +7,7 @@ contact since the teleport was with a moving obstacle; ours) and, while someone 
 ``~dynamic_markers`` (visualization_msgs/MarkerArray: the present obstacles in purple with a
 velocity arrow). The static obstacles are not in model_states (a BARN world has hundreds: they
 are on the latched ``~world_markers``). The ROS backend turns model_states back into
-:class:`~ros_jackal_ext.sim.dynamic.ObstacleState` values with :func:`obstacle_states`.
+:class:`~ros_jackal_ext.sim.geometry.ObstacleState` values with :func:`obstacle_states`.
 """
 
 from __future__ import annotations
@@ -21,8 +21,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import msgs
-from ros_jackal_ext.sim.dynamic import DynamicObstacle, ObstacleState
-from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.geometry import DynamicObstacle, ObstacleState, Pose2D
 
 __all__ = ["ROBOT_MODEL", "dynamic_markers", "model_states_message", "obstacle_states"]
 

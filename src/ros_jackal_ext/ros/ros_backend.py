@@ -57,8 +57,7 @@ from ros_jackal_ext.paths import resolve_world
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.ros import dynamic_ros, msgs
 from ros_jackal_ext.ros.launcher import SimLaunch, master_up, serves_sim
-from ros_jackal_ext.sim.dynamic import ObstacleState
-from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.geometry import ObstacleState, Pose2D, World
 from ros_jackal_ext.sim.scenario import Scenario
 from ros_jackal_ext.sim.sdf import load_world
 

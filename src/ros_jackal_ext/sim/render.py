@@ -26,8 +26,7 @@ from skimage.draw import disk, line, polygon
 
 from ros_jackal_ext.atomic import atomic_savefig
 from ros_jackal_ext.sim.collision import footprint_corners
-from ros_jackal_ext.sim.dynamic import ObstacleState
-from ros_jackal_ext.sim.geometry import Bounds, Pose2D, World
+from ros_jackal_ext.sim.geometry import Bounds, ObstacleState, Pose2D, World
 from ros_jackal_ext.sim.kinematics import JackalConfig
 from ros_jackal_ext.sim.lidar import LidarConfig
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass, fields
 from typing import Any
 
 from ros_jackal_ext.errors import ConfigError
-from ros_jackal_ext.sim.dynamic import DynamicObstacle
+from ros_jackal_ext.sim.geometry import DynamicObstacle
 from ros_jackal_ext.sim.randomization import Imperfections
 
 __all__ = ["Scenario"]

@@ -42,9 +42,8 @@ import numpy as np
 from ros_jackal_ext.atomic import atomic_write_text
 from ros_jackal_ext.errors import ConfigError, WorldError
 from ros_jackal_ext.files import NotRegularFileError, read_regular_bytes
-from ros_jackal_ext.sim.dynamic import DynamicObstacle
 from ros_jackal_ext.sim.gazebo_plugins import read_plugin
-from ros_jackal_ext.sim.geometry import Box, Cylinder, Shape, World
+from ros_jackal_ext.sim.geometry import Box, Cylinder, DynamicObstacle, Shape, World
 
 __all__ = ["STOCK_INCLUDES", "actor_sdf", "load_world", "read_actor", "read_animated_model",
            "save_world", "world_to_sdf"]

@@ -37,8 +37,8 @@ from ros_jackal_ext.sim.collision import (
     min_separation,
     near_obstacles,
 )
-from ros_jackal_ext.sim.dynamic import DynamicField, DynamicObstacle, ObstacleState
-from ros_jackal_ext.sim.geometry import Pose2D, World, wrap_angle
+from ros_jackal_ext.sim.dynamic import DynamicField
+from ros_jackal_ext.sim.geometry import DynamicObstacle, ObstacleState, Pose2D, World, wrap_angle
 from ros_jackal_ext.sim.kinematics import JackalConfig, arc, limit_command, num_substeps, ramp
 from ros_jackal_ext.sim.lidar import LidarConfig, cast, scan_robot, sensor_pose
 from ros_jackal_ext.sim.sdf import load_world

@@ -13,8 +13,7 @@ from shapely.geometry import Point, Polygon, box
 from shapely.ops import unary_union
 
 from ros_jackal_ext.errors import WorldError
-from ros_jackal_ext.sim.dynamic import ObstacleState
-from ros_jackal_ext.sim.geometry import Pose2D, World
+from ros_jackal_ext.sim.geometry import ObstacleState, Pose2D, World
 from ros_jackal_ext.sim.simulator import Simulator
 
 __all__ = ["moving_at", "world_info"]
