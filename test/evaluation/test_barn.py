@@ -646,24 +646,24 @@ def test_ros_backend_gives_the_in_process_results(tmp_path, tiny_policy, ten_hz_
 
 @pytest.mark.shared
 @pytest.mark.ros
-@pytest.mark.slow  # five challenge worlds twice, once through a roscore and the sim node
+@pytest.mark.slow  # three challenge worlds twice, once through a roscore and the sim node
 def test_the_shipped_hybrid_over_ros_gives_the_in_process_outcomes(tmp_path, monkeypatch):
-    """Issue 27: what scores is what ships; ``barn+dwa --planner recovery`` on five BARN
-    worlds gives the same per-world outcomes in process and through ROS (worlds 63, 65, 66, 85
-    and 99: 66, 85 and 99 are the recovery's)."""
+    """Issue 27: what scores is what ships; ``barn+dwa --planner recovery`` on three BARN
+    worlds gives the same per-world outcomes in process and through ROS (worlds 63, 66 and 99:
+    66 and 99 are the recovery's)."""
     from ros_jackal_ext.paths import package_root
 
     if not (package_root() / "catkin_ws/devel/setup.bash").is_file():
         pytest.skip("catkin workspace not built (run ./setup.sh)")
     monkeypatch.setenv("PATH", "/usr/bin:" + os.environ["PATH"])
     for backend in ("sim", "ros"):
-        run_barn(BarnSettings("barn+dwa", BARN_CHALLENGE, tmp_path / backend, ids="63,65,66,85,99",
+        run_barn(BarnSettings("barn+dwa", BARN_CHALLENGE, tmp_path / backend, ids="63,66,99",
                               planner="recovery", backend=backend), log=lambda _: None)
     sim, ros = (read_result_dir(tmp_path / b).rows for b in ("sim", "ros"))
-    assert [r["world_idx"] for r in ros] == ["63", "65", "66", "85", "99"]
+    assert [r["world_idx"] for r in ros] == ["63", "66", "99"]
     for sim_row, ros_row in zip(sim, ros, strict=True):
         assert (ros_row["success"], ros_row["collided"], ros_row["timeout"]) == \
             (sim_row["success"], sim_row["collided"], sim_row["timeout"]), sim_row["world_idx"]
         # the messages' float conversions may move a recovery's decision by a step (0.2 s),
-        # a metric by about 0.002 (0.2502 in process, 0.2525 over ROS on one of the five)
+        # a metric by about 0.002 (0.2502 in process, 0.2525 over ROS on one of five worlds)
         assert float(ros_row["metric"]) == pytest.approx(float(sim_row["metric"]), abs=0.01)

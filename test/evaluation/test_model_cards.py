@@ -38,8 +38,15 @@ def test_shipped_card_is_valid_and_names_its_weights(card_file):
     assert (package_root() / card.training.config).is_file()
 
 
+HEADLINE = {"extended_fast", "non_extended_fast", "extended_dr", "dynamic", "barn"}
+"""The models the README and the launch files name: CI re-evaluates their cards every run; the
+other seeds' and ablations' cards (6-11 s each, two minutes in all) run with ``-m long``."""
+
+
 @pytest.mark.slow  # one evaluate per shipped model (seconds per task; 10-path sets keep it short)
-@pytest.mark.parametrize("card_file", SHIPPED, ids=lambda p: p.stem)
+@pytest.mark.parametrize("card_file", [
+    card if card.stem in HEADLINE else pytest.param(card, marks=pytest.mark.long)
+    for card in SHIPPED], ids=lambda p: p.stem)
 def test_shipped_model_matches_its_card(card_file, tmp_path):
     card = load_card(card_file)
     ev = card.evaluation

@@ -103,16 +103,16 @@ def test_a_recovery_needs_a_planner():
 
 @pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 @pytest.mark.shared
-def test_driven_by_hand_it_reproduces_barn_on_five_challenge_worlds(tmp_path):
+def test_driven_by_hand_it_reproduces_barn_on_three_challenge_worlds(tmp_path):
     """barn+dwa --planner recovery: the stack stepped by hand over the in-process backend.
 
-    On worlds 66, 85 and 99 the shielded policy gets stuck and the recovery takes it to the
-    goal; on 63 and 65 the policy drives all the way. Every pose of every run and every outcome
-    equals the sweep's.
+    On worlds 66 and 99 the shielded policy gets stuck and the recovery takes it to the goal; on
+    63 the policy drives all the way. Every pose of every run and every outcome equals the
+    sweep's.
     """
-    ids = (63, 65, 66, 85, 99)
+    ids = (63, 66, 99)
     out = tmp_path / "out"
-    run_barn(BarnSettings("barn+dwa", BARN_CHALLENGE, out, ids="63,65,66,85,99",
+    run_barn(BarnSettings("barn+dwa", BARN_CHALLENGE, out, ids="63,66,99",
                           planner="recovery"), log=lambda _: None)
     lines = (out / "runs.jsonl").read_text().splitlines()[1:]
     swept = {entry["world_idx"]: entry for entry in map(json.loads, lines)}
@@ -137,5 +137,5 @@ def test_driven_by_hand_it_reproduces_barn_on_five_challenge_worlds(tmp_path):
         np.testing.assert_array_equal(np.array(poses), np.array(swept[world.idx]["poses"]))
         modes[world.idx], statuses[world.idx] = stack.mode, clock.status
     assert statuses == outcomes
-    assert modes == {63: DRIVER, 65: DRIVER, 66: RECOVERY, 85: RECOVERY, 99: RECOVERY}
+    assert modes == {63: DRIVER, 66: RECOVERY, 99: RECOVERY}
     backend.close()

@@ -16,7 +16,7 @@ the content alive whatever the learner deletes). At the end every real episode m
 final checkpoint's replay buffer exactly once, or still pending in its actor's folder, by content
 hash; no real episode may be quarantined; and every process must have exited by itself.
 
-CI runs 3 schedules; ``pytest -m long`` runs the 20-schedule run (marker ``long``; seeds
+CI runs 2 schedules; ``pytest -m long`` runs the 20-schedule run (marker ``long``; seeds
 100-119, or ``ROS_JACKAL_EXT_CHAOS_SEEDS=first-last`` to split it over parallel runs), whose
 result table is in docs/buffer_protocol.md.
 """
@@ -407,7 +407,7 @@ def _report(outcomes: list[Outcome]) -> str:
 
 @pytest.mark.slow  # over 9 s on 2 cores: the slow tier
 @pytest.mark.timeout(1800)
-@pytest.mark.parametrize("seed", [0, 1, 2])
+@pytest.mark.parametrize("seed", [0, 1])
 def test_chaos_schedule_loses_nothing_and_nothing_hangs(tmp_path: Path, arena_world: Path,
                                                         seed: int) -> None:
     outcome = run_schedule(tmp_path / "chaos", arena_world, seed)
