@@ -1,8 +1,10 @@
 """sim/warmup.py: after it, the env's every simulator path runs without compiling a kernel.
 
-Each step runs in a fresh process on an empty numba cache of its own, as setup.sh and a sim
-node do. numba writes one cache file per compiled signature, so a path the warm-up missed (a
-kernel, a branch, an argument type) shows up as a new file in the cache.
+Each step runs in a fresh process, as setup.sh and a sim node do, on the cache they use:
+``$NUMBA_CACHE_DIR`` where it is set (CI keeps one, which setup.sh has warmed: then the warm-up
+here only loads), else an empty one of the test's own (a cold compile, about 25 s). numba
+writes one cache file per compiled signature, so a path the warm-up missed (a kernel, a branch,
+an argument type) shows up as a new file in the cache.
 """
 
 from __future__ import annotations
@@ -47,9 +49,10 @@ def _files(cache: Path) -> dict[str, int]:
             if p.is_file()}
 
 
-@pytest.mark.slow  # a cold compile: about 25 s on 2 cores
+@pytest.mark.slow  # a cold compile where no cache is kept: about 25 s on 2 cores
 def test_after_the_warmup_the_env_compiles_nothing(tmp_path: Path) -> None:
-    cache = tmp_path / "numba"
+    kept = os.environ.get("NUMBA_CACHE_DIR")
+    cache = Path(kept) if kept else tmp_path / "numba"
     _run(["-m", "ros_jackal_ext.sim.warmup"], cache)
     warmed = _files(cache)
     assert any(name.endswith(".nbc") for name in warmed)  # it did compile into the cache

@@ -81,6 +81,7 @@ from ros_jackal_ext.paths import is_model_name, package_root, resolve_model
 from ros_jackal_ext.rl_algos.serialize import LEGACY_TIME_STEP
 from ros_jackal_ext.ros import conversions as conv
 from ros_jackal_ext.sim.geometry import Pose2D
+from ros_jackal_ext.sim.lidar import LidarConfig
 
 __all__ = ["ACTION", "NavNode", "NavNodeConfig", "main", "resolve_model_path"]
 
@@ -395,10 +396,25 @@ def _load_stack(config: NavNodeConfig, env: EnvConfig) -> tuple[NavigationStack 
         planner, recovery = planner_mode(config.planner,
                                          None if config.planner == "none" else config.lookahead,
                                          where)
-        return NavigationStack(load_driver(_driver_name(config.policy)), env, planner,
-                               recovery), ""
+        stack = NavigationStack(load_driver(_driver_name(config.policy)), env, planner,
+                                recovery)
     except RosJackalExtError as err:
         return None, str(err)
+    _rehearse(stack)
+    return stack, ""
+
+
+def _rehearse(stack: NavigationStack) -> None:
+    """Drive a few steps on an open scan before the first goal, then forget them.
+
+    The first commands load torch's and numba's kernels (seconds on 2 cores). Against a sim
+    node at real_time_factor 10 a second of that is ten simulated seconds of a standing robot,
+    so it is paid here, where nobody waits; every goal resets the stack (``_start``).
+    """
+    scan = np.full(LidarConfig().num_beams, 10.0, dtype=np.float32)
+    stack.reset(Pose2D(0.0, 0.0, 0.0), (5.0, 0.0))
+    for step in range(3):
+        stack.command(scan, Pose2D(0.1 * step, 0.0, 0.0), 0.2 * step)
 
 
 def _driver_name(model: str) -> str:
