@@ -64,6 +64,15 @@ from ros_jackal_ext.sim.sdf import load_world
 __all__ = ["RosBackend", "RosOptions"]
 
 _STAMP_TOLERANCE_NS = 1000  # sums of float periods vs. the node's rounded stamps
+_TOPICS = {"scan": ros_names.SCAN, "odom": ros_names.ODOM, "collision": ros_names.COLLISION,
+           "count": ros_names.COLLISION_COUNT, "models": ros_names.MODEL_STATES,
+           "dynamic": ros_names.COLLISION_DYNAMIC}
+"""The topic behind each arrival counter of :class:`_Latest`, for the deadline's message."""
+
+
+def _resolved(folder: str) -> str:
+    """A plugin folder as compared and passed on: absolute, '' for none."""
+    return str(Path(folder).resolve()) if folder else ""
 
 
 @dataclass(frozen=True)
@@ -242,7 +251,7 @@ class RosBackend:
     def load_world(self, world: str) -> World:
         """Connect on first use; ask the sim node to load ``world`` if it runs another one."""
         path = resolve_world(world)
-        plugins = str(Path(self.options.plugins).resolve()) if self.options.plugins else ""
+        plugins = _resolved(self.options.plugins)
         if path not in self._worlds:
             self._worlds[path] = load_world(path, plugins=plugins or None)
         if not self._connected:
@@ -250,8 +259,7 @@ class RosBackend:
         node = self.options.node.rstrip("/")
         running = self._master(f"{node}/world_path", rospy.get_param, f"{node}/world_path", None)
         theirs = str(self._master(f"{node}/plugins", rospy.get_param, f"{node}/plugins", ""))
-        if running is not None and (Path(running) != path or (
-                str(Path(theirs).resolve()) if theirs else "") != plugins):
+        if running is not None and (Path(running) != path or _resolved(theirs) != plugins):
             self._master(f"{node}/world", rospy.set_param, f"{node}/world", str(path))
             self._master(f"{node}/plugins", rospy.set_param, f"{node}/plugins", plugins)
             answer = self._call(rospy.ServiceProxy(f"{node}/load_world", Trigger), "load_world",
@@ -363,14 +371,11 @@ class RosBackend:
         needed = ["scan", "odom"] + (["collision", "count"] if self._has_count else []) + (
             ["models"] if self._needs_models else []) + (
             ["dynamic"] if self._has_dynamic else [])
-        topics = {"scan": ros_names.SCAN, "odom": ros_names.ODOM,
-                  "collision": ros_names.COLLISION, "count": ros_names.COLLISION_COUNT,
-                  "models": ros_names.MODEL_STATES, "dynamic": ros_names.COLLISION_DYNAMIC}
-        missing = [topics[k] for k in needed if latest.arrivals[k] <= mark[k]]
+        missing = [_TOPICS[k] for k in needed if latest.arrivals[k] <= mark[k]]
         if missing or target_ns is None:
             return missing
         low = target_ns - _STAMP_TOLERANCE_NS
-        return [f"{topics[k]} stamped {conv.stamp_ns(msg.header.stamp) * 1e-9:.3f} s"
+        return [f"{_TOPICS[k]} stamped {conv.stamp_ns(msg.header.stamp) * 1e-9:.3f} s"
                 for k, msg in (("scan", latest.scan), ("odom", latest.odom))
                 if conv.stamp_ns(msg.header.stamp) < low]
 
